@@ -1,0 +1,44 @@
+// richmap: one executable, one subcommand per job. This is the only place that wires
+// drivers, mapping and server together (through the subcommands in this folder).
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: richmap COMMAND [flags]
+
+Builds a rich 2-D map of a building at fire risk — walls and free space from a laser,
+surface temperature from a thermal camera, gas bottles and fire extinguishers from a
+visible camera — and serves it live to browsers.
+
+commands:
+  serve    run the live server on the simulator or a replayed log, printing the URL
+  sim      simulate a world and write a CARMEN log and its ground-truth trajectory
+
+Run `richmap COMMAND --help` for a command's flags.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::string command = args[0];
+  args.erase(args.begin());
+  try {
+    if (command == "serve") return richmap::cli::RunServe(args);
+    if (command == "sim") return richmap::cli::RunSim(args);
+  } catch (const std::exception& e) {
+    std::cerr << "richmap " << command << ": " << e.what() << "\n";
+    return 1;
+  }
+  std::cerr << "richmap: unknown command '" << command << "'\n\n" << kUsage;
+  return 2;
+}

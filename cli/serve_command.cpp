@@ -1,0 +1,190 @@
+#include <csignal>
+#include <iostream>
+#include <mutex>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/flags.h"
+#include "drivers/replay/replay_source.h"
+#include "drivers/simulator/simulator_source.h"
+#include "mapping/sensor/sensor_health.h"
+#include "server/http/api.h"
+#include "server/http/http_server.h"
+
+#ifndef RICHMAP_WEBUI_DIR
+#define RICHMAP_WEBUI_DIR "webui"
+#endif
+
+namespace richmap::cli {
+namespace {
+
+nlohmann::json ToJson(const Rigid2& p) {
+  return {{"x_meters", p.x_meters}, {"y_meters", p.y_meters}, {"theta_degrees", RadiansToDegrees(p.theta_radians)}};
+}
+
+nlohmann::json TruthJson(const sim::SimulatorSource& source) {
+  const sim::SimulatorTruth truth = source.Truth();
+  const sim::World& world = source.world();
+  nlohmann::json objects = nlohmann::json::array();
+  for (const auto& o : truth.objects) {
+    objects.push_back({{"id", o.id}, {"kind", sim::ToString(o.kind)},
+                       {"x_meters", o.position_meters.x()}, {"y_meters", o.position_meters.y()}});
+  }
+  nlohmann::json walls = nlohmann::json::array();
+  for (std::size_t i = 0; i < truth.wall_temperature_celsius.size(); ++i) {
+    walls.push_back({{"id", world.walls[i].id},
+                     {"temperature_celsius", truth.wall_temperature_celsius[i]},
+                     {"standing", static_cast<bool>(truth.wall_standing[i])}});
+  }
+  return {{"world", world.name},
+          {"time_seconds", truth.time_seconds},
+          {"robot", ToJson(truth.map_from_robot)},
+          {"odometry", truth.odom_from_robot ? ToJson(*truth.odom_from_robot) : nlohmann::json()},
+          {"objects", objects},
+          {"walls", walls}};
+}
+
+}  // namespace
+
+int RunServe(const std::vector<std::string>& args) {
+  Flags flags("serve",
+              "Runs the live server: a sensor source (the built-in simulator by default, or a replayed\n"
+              "CARMEN log) feeding the pipeline, and HTTP on one port with the console and /api/v1.\n"
+              "Prints the URL to open. Stops on Ctrl-C (SIGINT) or SIGTERM.");
+  flags.String("sim", "warehouse", "simulate this world (built-in name or world JSON file)");
+  flags.String("replay", "", "replay this CARMEN log (plain or .gz) instead of simulating");
+  flags.Double("speed", 1.0, "pace: 1 = real time, N = N times faster, 0 = as fast as possible");
+  flags.Int("seed", 1, "simulator random seed");
+  flags.String("config", "", "simulator options JSON (see config/simulator.json)");
+  flags.Bool("no-odometry", "simulate a robot without wheel odometry");
+  flags.Bool("loop", "replay: start the log over at its end");
+  flags.Double("fov-degrees", 180.0, "replay: field of view of FLASER/RLASER scans");
+  flags.String("host", "0.0.0.0", "address to listen on");
+  flags.Int("port", 8080, "TCP port (0 = any free port)");
+  flags.String("webui", RICHMAP_WEBUI_DIR, "folder of the console's static files");
+  if (Status s = flags.Parse(args); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    return 2;
+  }
+  if (flags.help_requested()) {
+    std::cout << flags.Usage();
+    return 0;
+  }
+  if (flags.WasGiven("sim") && flags.WasGiven("replay")) {
+    std::cerr << "serve: give --sim or --replay, not both\n";
+    return 2;
+  }
+
+  std::unique_ptr<SensorSource> source;
+  sim::SimulatorSource* simulator_source = nullptr;
+  std::string source_description;
+  if (!flags.GetString("replay").empty()) {
+    carmen::ReplayOptions replay;
+    replay.path = flags.GetString("replay");
+    replay.speed = flags.GetDouble("speed");
+    replay.loop = flags.GetBool("loop");
+    replay.reader.parse.flaser_field_of_view_degrees = flags.GetDouble("fov-degrees");
+    if (Status s = replay.Validate(); !s.ok()) {
+      std::cerr << "serve: " << s.message() << "\n";
+      return 2;
+    }
+    source = std::make_unique<carmen::ReplaySource>(replay);
+    source_description = "replaying " + replay.path;
+  } else {
+    StatusOr<sim::World> world = sim::LoadWorld(flags.GetString("sim"));
+    if (!world.ok()) {
+      std::cerr << "serve: " << world.status().message() << "\n";
+      return 1;
+    }
+    StatusOr<sim::SimulatorOptions> options = LoadSimulatorOptions(flags.GetString("config"));
+    if (!options.ok()) {
+      std::cerr << "serve: " << options.status().message() << "\n";
+      return 1;
+    }
+    if (flags.GetBool("no-odometry")) options->odometry.enabled = false;
+    if (Status s = options->Validate(); !s.ok()) {
+      std::cerr << "serve: " << s.message() << "\n";
+      return 1;
+    }
+    source_description = "simulated world '" + world->name + "'";
+    auto simulator = std::make_unique<sim::Simulator>(std::move(world).value(), *options,
+                                                      static_cast<std::uint64_t>(flags.GetInt("seed")));
+    sim::SimulatorSourceOptions source_options;
+    source_options.speed = flags.GetDouble("speed");
+    if (Status s = source_options.Validate(); !s.ok()) {
+      std::cerr << "serve: " << s.message() << "\n";
+      return 2;
+    }
+    auto owned = std::make_unique<sim::SimulatorSource>(std::move(simulator), source_options);
+    simulator_source = owned.get();
+    source = std::move(owned);
+  }
+
+  std::mutex health_mutex;
+  SensorHealth health;
+  auto status_json = [&]() {
+    nlohmann::json sensors = nlohmann::json::object();
+    {
+      std::lock_guard<std::mutex> lock(health_mutex);
+      for (const auto& [name, s] : health.sensors()) {
+        sensors[name] = {{"messages", s.messages}, {"rejected", s.rejected}, {"rate_hz", s.rate_hz},
+                         {"last_stamp_seconds", s.last_stamp_seconds}, {"last_error", s.last_error}};
+      }
+    }
+    const SourceStatus st = source->CurrentStatus();
+    nlohmann::json j = {{"source",
+                         {{"description", source_description},
+                          {"state", ToString(st.state)},
+                          {"messages", st.messages_delivered},
+                          {"errors", st.errors},
+                          {"last_stamp_seconds", st.last_stamp_seconds},
+                          {"last_error", st.last_error}}},
+                        {"sensors", sensors}};
+    if (simulator_source != nullptr) j["simulator"] = TruthJson(*simulator_source);
+    return j;
+  };
+
+  server::HttpServerOptions http;
+  http.address = flags.GetString("host");
+  http.port = static_cast<int>(flags.GetInt("port"));
+  if (Status s = http.Validate(); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    return 2;
+  }
+  server::ApiRouter router(server::StaticFiles(flags.GetString("webui")), status_json);
+  server::HttpServer server(http, [&router](const server::HttpRequest& r) { return router.Handle(r); });
+
+  // Block the stop signals in every thread started from here on; the main thread waits
+  // for them with sigwait (no polling, no handler races).
+  sigset_t stop_signals;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+  if (Status s = server.Start(); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    return 1;
+  }
+  Status started = source->Start([&](SensorMessage message) {
+    std::lock_guard<std::mutex> lock(health_mutex);
+    health.Record(message);  // a rejected message is counted there and goes no further
+  });
+  if (!started.ok()) {
+    std::cerr << "serve: " << started.message() << "\n";
+    return 1;
+  }
+  const std::string shown_host = http.address == "0.0.0.0" ? "localhost" : http.address;
+  std::cout << "richmap: serving " << source_description << " at http://" << shown_host << ":" << server.port()
+            << "/  (Ctrl-C to stop)" << std::endl;
+
+  int signal_number = 0;
+  sigwait(&stop_signals, &signal_number);
+  std::cout << "richmap: stopping (signal " << signal_number << ")" << std::endl;
+  source->Stop();
+  server.Stop();
+  return 0;
+}
+
+}  // namespace richmap::cli

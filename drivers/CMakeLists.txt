@@ -1,0 +1,31 @@
+# drivers/: sensors -> plain messages. Each driver sits behind mapping's SensorSource.
+set(BUILTIN_WORLDS_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/drivers/simulator/builtin_worlds.h)
+file(GLOB WORLD_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/simulator/worlds/*.json)
+add_custom_command(
+  OUTPUT ${BUILTIN_WORLDS_HEADER}
+  COMMAND ${CMAKE_COMMAND} -DWORLDS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/simulator/worlds
+          -DOUTPUT=${BUILTIN_WORLDS_HEADER} -P ${CMAKE_CURRENT_SOURCE_DIR}/simulator/embed_worlds.cmake
+  DEPENDS ${WORLD_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/simulator/embed_worlds.cmake
+  COMMENT "Embedding built-in simulator worlds")
+
+add_library(richmap_simulator STATIC
+  ${BUILTIN_WORLDS_HEADER}
+  simulator/world.cpp
+  simulator/scene.cpp
+  simulator/robot.cpp
+  simulator/odometry_model.cpp
+  simulator/sensor_options.cpp
+  simulator/laser_simulator.cpp
+  simulator/camera_renderer.cpp
+  simulator/simulator.cpp
+  simulator/simulator_source.cpp
+)
+target_include_directories(richmap_simulator PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(richmap_simulator PUBLIC richmap_mapping nlohmann_json::nlohmann_json Threads::Threads)
+
+add_library(richmap_replay STATIC
+  replay/carmen_format.cpp
+  replay/carmen_reader.cpp
+  replay/replay_source.cpp
+)
+target_link_libraries(richmap_replay PUBLIC richmap_mapping ZLIB::ZLIB Threads::Threads)

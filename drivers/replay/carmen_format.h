@@ -1,0 +1,48 @@
+#pragma once
+// CarmenProtocol: reads and writes the text lines of CARMEN logs — PARAM, ODOM, FLASER,
+// RLASER, ROBOTLASER1 — as our sensor messages. Pure: one line in, one record or a
+// Status out; the reader adds the file name and line number to every error.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+
+#include "mapping/common/status.h"
+#include "mapping/sensor/laser_scan.h"
+#include "mapping/sensor/odometry.h"
+
+namespace richmap::carmen {
+
+struct ParseOptions {
+  // FLASER/RLASER carry no geometry; CARMEN's SICK scans span 180 degrees.
+  double flaser_field_of_view_degrees = 180.0;
+  double flaser_max_range_meters = 80.0;
+  // Readings at or above this are "no return" (Intel: 81.83; CSAIL: 81.91). Also the
+  // no-return code put into LaserScan::no_return_meters for FLASER/RLASER.
+  double flaser_no_return_meters = 81.0;
+  // Largest beam count accepted (a corrupt count must not allocate gigabytes).
+  int max_beams = 100000;
+};
+
+struct Param {
+  std::string name;
+  std::string value;
+};
+
+// A comment or blank line parses to std::monostate; unknown message types are skipped
+// the same way so newer logs still read (the count of skipped lines is reported).
+struct Unknown {
+  std::string type;
+};
+using Record = std::variant<std::monostate, Param, Odometry, LaserScan, Unknown>;
+
+StatusOr<Record> ParseLine(std::string_view line, const ParseOptions& options);
+
+// Writers used by `richmap sim --out-log`.
+std::string FormatOdometry(const Odometry& odometry, const std::string& host);
+// ROBOTLASER1 keeps the scan's own geometry; `odom_from_robot` is written as both the
+// laser's and the robot's pose (zeros when the log has no odometry).
+std::string FormatRobotLaser(const LaserScan& scan, const Rigid2& odom_from_robot, const std::string& host);
+
+}  // namespace richmap::carmen

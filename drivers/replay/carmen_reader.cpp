@@ -1,0 +1,109 @@
+#include "drivers/replay/carmen_reader.h"
+
+#include <cstring>
+
+#include <zlib.h>
+
+namespace richmap::carmen {
+
+CarmenReader::CarmenReader(std::string path, void* gz, const ReaderOptions& options)
+    : path_(std::move(path)), gz_(gz), options_(options), buffer_(1 << 16) {}
+
+CarmenReader::~CarmenReader() {
+  if (gz_ != nullptr) gzclose(static_cast<gzFile>(gz_));
+}
+
+StatusOr<std::unique_ptr<CarmenReader>> CarmenReader::Open(const std::string& path, const ReaderOptions& options) {
+  // gzopen reads plain files transparently, so one path serves .log and .log.gz.
+  gzFile gz = gzopen(path.c_str(), "rb");
+  if (gz == nullptr) {
+    return Status::Error(path + ": cannot open (" + std::string(std::strerror(errno)) + ")");
+  }
+  gzbuffer(gz, 1 << 17);
+  return std::unique_ptr<CarmenReader>(new CarmenReader(path, gz, options));
+}
+
+bool CarmenReader::ReadLine(std::string* line, Status* error) {
+  line->clear();
+  auto* gz = static_cast<gzFile>(gz_);
+  while (true) {
+    if (gzgets(gz, buffer_.data(), static_cast<int>(buffer_.size())) == nullptr) {
+      int code = 0;
+      const char* message = gzerror(gz, &code);
+      if (code != Z_OK && code != Z_STREAM_END) {
+        *error = Status::Error(path_ + ":" + std::to_string(stats_.lines + 1) + ": read failed (" + message + ")");
+        return false;
+      }
+      return !line->empty();
+    }
+    const std::size_t n = std::strlen(buffer_.data());
+    line->append(buffer_.data(), n);
+    stats_.bytes += n;
+    if (n > 0 && buffer_[n - 1] == '\n') {
+      line->pop_back();
+      return true;
+    }
+    if (line->size() > (16u << 20)) {
+      *error = Status::Error(path_ + ":" + std::to_string(stats_.lines + 1) + ": line longer than 16 MiB");
+      return false;
+    }
+    if (n == 0) return !line->empty();  // a NUL byte: the line is cut here
+  }
+}
+
+StatusOr<std::optional<SensorMessage>> CarmenReader::Next() {
+  std::string line;
+  while (true) {
+    Status io;
+    if (!ReadLine(&line, &io)) {
+      if (!io.ok()) return io;
+      return std::optional<SensorMessage>();
+    }
+    ++stats_.lines;
+    StatusOr<Record> record = ParseLine(line, options_.parse);
+    if (!record.ok()) {
+      ++stats_.malformed;
+      const std::string message = path_ + ":" + std::to_string(stats_.lines) + ": " + record.status().message();
+      if (options_.strict) return Status::Error(message);
+      if (errors_.size() < 100) errors_.push_back(message);
+      if (stats_.messages == 0 && stats_.malformed >= static_cast<std::uint64_t>(options_.max_leading_errors)) {
+        return Status::Error(path_ + ": the first " + std::to_string(stats_.malformed) +
+                             " lines are all malformed; not a CARMEN log? First error: " + errors_.front());
+      }
+      continue;
+    }
+    Record& r = *record;
+    if (auto* scan = std::get_if<LaserScan>(&r)) {
+      ++stats_.messages;
+      return std::optional<SensorMessage>(std::move(*scan));
+    }
+    if (auto* odom = std::get_if<Odometry>(&r)) {
+      ++stats_.messages;
+      return std::optional<SensorMessage>(std::move(*odom));
+    }
+    if (auto* param = std::get_if<Param>(&r)) params_.push_back(std::move(*param));
+    if (std::holds_alternative<Unknown>(r)) ++stats_.unknown_type;
+  }
+}
+
+StatusOr<LogContents> ReadLog(const std::string& path, const ReaderOptions& options) {
+  StatusOr<std::unique_ptr<CarmenReader>> reader = CarmenReader::Open(path, options);
+  if (!reader.ok()) return reader.status();
+  LogContents contents;
+  while (true) {
+    StatusOr<std::optional<SensorMessage>> next = (*reader)->Next();
+    if (!next.ok()) return next.status();
+    if (!next->has_value()) break;
+    contents.messages.push_back(std::move(**next));
+  }
+  contents.stats = (*reader)->stats();
+  contents.errors = (*reader)->errors();
+  if (contents.stats.lines == 0) return Status::Error(path + ": the file is empty");
+  if (contents.messages.empty()) {
+    return Status::Error(path + ": no ODOM or laser message in " + std::to_string(contents.stats.lines) +
+                         " lines" + (contents.errors.empty() ? "" : "; first error: " + contents.errors.front()));
+  }
+  return contents;
+}
+
+}  // namespace richmap::carmen

@@ -1,0 +1,41 @@
+#pragma once
+// ReplaySource: plays a CARMEN log as a SensorSource — at the recorded speed, N times
+// faster, or as fast as the consumer takes it.
+
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "drivers/replay/carmen_reader.h"
+#include "mapping/sensor/sensor_source.h"
+
+namespace richmap::carmen {
+
+struct ReplayOptions {
+  std::string path;
+  ReaderOptions reader;
+  double speed = 1.0;  // 1 = recorded pace, 10 = ten times faster, 0 = as fast as possible
+  bool loop = false;   // start over at the end (a demo on a short log)
+  Status Validate() const;
+};
+
+class ReplaySource : public SensorSource {
+ public:
+  explicit ReplaySource(ReplayOptions options) : options_(std::move(options)) {}
+  ~ReplaySource() override { Stop(); }
+
+  richmap::Status Start(SensorSink sink) override;
+  void Stop() override;
+  SourceStatus CurrentStatus() const override;
+
+ private:
+  void Run(SensorSink sink);
+
+  ReplayOptions options_;
+  std::thread thread_;
+  std::atomic<bool> stop_{false};
+  mutable std::mutex mutex_;
+  SourceStatus status_;
+};
+
+}  // namespace richmap::carmen

@@ -1,0 +1,65 @@
+#pragma once
+// Scene: the world as it stands at one instant — which walls still stand and how hot they
+// are, which objects are present — and the 2-D ray casting that all simulated sensors share,
+// so the laser and both cameras agree on one geometry.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "drivers/simulator/world.h"
+
+namespace richmap::sim {
+
+struct SceneState {
+  double time_seconds = 0.0;
+  std::vector<bool> wall_standing;
+  std::vector<double> wall_temperature_celsius;
+  std::vector<bool> object_present;
+};
+
+// Applies the world's events up to `time_seconds`. Heat events ramp linearly from the
+// temperature the wall had when the event began.
+SceneState EvaluateScene(const World& world, double time_seconds);
+
+struct RayHit {
+  double distance_meters = 0.0;  // along the (unit) ray direction, in the plane
+  int wall = -1;                 // index into World::walls, or -1
+  int segment = -1;              // index into SceneGeometry::segments(), with wall
+  int object = -1;               // index into World::objects, or -1
+  Eigen::Vector2d normal = Eigen::Vector2d::Zero();  // unit, facing the ray origin
+};
+
+class SceneGeometry {
+ public:
+  SceneGeometry(const World& world, const SceneState& state);
+
+  // Every surface the ray crosses within max_distance, nearest first.
+  void CastAll(const Eigen::Vector2d& origin, const Eigen::Vector2d& unit_direction,
+               double max_distance_meters, std::vector<RayHit>* hits) const;
+
+  // Distance along a ray to one given surface, or a negative value if the ray misses it.
+  // Lets the renderer refine per pixel the hit it found per column.
+  double DistanceTo(const RayHit& surface, const Eigen::Vector2d& origin,
+                    const Eigen::Vector2d& unit_direction, Eigen::Vector2d* normal) const;
+
+  struct Segment {
+    Eigen::Vector2d a, b;
+    int wall;
+  };
+  struct Disc {
+    Eigen::Vector2d center;
+    double radius;
+    int object;
+  };
+  const std::vector<Segment>& segments() const { return segments_; }
+  const std::vector<Disc>& discs() const { return discs_; }
+
+ private:
+  std::vector<Segment> segments_;
+  std::vector<Disc> discs_;
+  std::vector<int> first_segment_of_wall_;  // for DistanceTo on polylines
+  std::vector<int> segment_count_of_wall_;
+};
+
+}  // namespace richmap::sim

@@ -1,0 +1,16 @@
+# mapping/: pure algorithms. Links Eigen and OpenCV's computational modules only —
+# never Asio/Beast, libpng or OpenCV's videoio/highgui (tests/architecture checks it).
+add_library(richmap_mapping STATIC
+  common/status.h
+  sensor/laser_scan.cpp
+  sensor/thermal_frame.cpp
+  sensor/camera_frame.cpp
+  sensor/jpeg_codec.cpp
+  sensor/sensor_source.cpp
+  sensor/sensor_health.cpp
+  calibration/camera_model.cpp
+)
+target_link_libraries(richmap_mapping PUBLIC
+  Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
+  PRIVATE PkgConfig::TURBOJPEG)
+target_include_directories(richmap_mapping PUBLIC ${CMAKE_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
