@@ -1,1 +1,74 @@
+# tests/ mirrors the source tree. Each area builds one Catch2 executable; every TEST_CASE
+# is its own ctest test (catch_discover_tests), so `ctest -j` spreads them over the cores.
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
 
+add_library(richmap_catch_main STATIC support/catch_main.cpp)
+target_link_libraries(richmap_catch_main PUBLIC Catch2::Catch2)
+target_compile_definitions(richmap_catch_main PUBLIC RICHMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                           RICHMAP_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+
+function(richmap_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE richmap_catch_main ${T_LIBS})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 300)
+endfunction()
+
+richmap_test(mapping_tests
+  SOURCES
+    mapping/common/rigid2_test.cpp
+    mapping/sensor/laser_scan_test.cpp
+    mapping/sensor/jpeg_codec_test.cpp
+    mapping/sensor/sensor_health_test.cpp
+    mapping/calibration/camera_model_test.cpp
+  LIBS richmap_mapping opencv_calib3d)
+
+richmap_test(drivers_tests
+  SOURCES
+    drivers/simulator/world_test.cpp
+    drivers/simulator/sensor_options_test.cpp
+    drivers/simulator/laser_simulator_test.cpp
+    drivers/simulator/projection_test.cpp
+    drivers/simulator/odometry_model_test.cpp
+    drivers/simulator/simulator_test.cpp
+    drivers/replay/carmen_format_test.cpp
+    drivers/replay/carmen_reader_test.cpp
+  LIBS richmap_simulator richmap_replay)
+
+richmap_test(server_tests
+  SOURCES
+    server/api_test.cpp
+    server/http_server_test.cpp
+  LIBS richmap_server)
+
+richmap_test(cli_tests
+  SOURCES cli/flags_test.cpp
+  LIBS richmap_cli_flags)
+
+# The executable's own contract: help exits 0, a bad flag exits non-zero naming it.
+add_test(NAME "richmap --help exits 0" COMMAND richmap --help)
+add_test(NAME "richmap sim --help lists every flag" COMMAND richmap sim --help)
+set_tests_properties("richmap sim --help lists every flag" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--world.*--duration.*--seed.*--out-log.*--out-truth")
+add_test(NAME "richmap serve --help lists every flag" COMMAND richmap serve --help)
+set_tests_properties("richmap serve --help lists every flag" PROPERTIES
+  PASS_REGULAR_EXPRESSION "--sim.*--replay.*--port")
+add_test(NAME "richmap sim with an unknown flag names it and fails" COMMAND richmap sim --out-log x --bogus 1)
+set_tests_properties("richmap sim with an unknown flag names it and fails" PROPERTIES
+  PASS_REGULAR_EXPRESSION "unknown flag '--bogus'")
+add_test(NAME "richmap sim without --out-log fails" COMMAND richmap sim)
+set_tests_properties("richmap sim without --out-log fails" PROPERTIES WILL_FAIL TRUE)
+add_test(NAME "richmap sim with an unknown world fails naming it" COMMAND richmap sim --world atlantis --out-log x)
+set_tests_properties("richmap sim with an unknown world fails naming it" PROPERTIES
+  PASS_REGULAR_EXPRESSION "no built-in world 'atlantis'")
+add_test(NAME "richmap with an unknown command fails" COMMAND richmap frobnicate)
+set_tests_properties("richmap with an unknown command fails" PROPERTIES WILL_FAIL TRUE)
+add_test(NAME "richmap sim writes a log and truth"
+  COMMAND ${CMAKE_COMMAND} -DRICHMAP=$<TARGET_FILE:richmap> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sim_cli
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_writes_log.cmake)
+
+# mapping/ stays pure: no server, drivers, Beast/Asio, libpng or OpenCV I/O.
+add_test(NAME "mapping includes nothing forbidden"
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/forbidden_includes.cmake)

@@ -1,0 +1,16 @@
+# Fails when a file under mapping/ includes server or driver code, Beast/Asio, libpng or
+# OpenCV's I/O modules: mapping/ must stay pure.
+file(GLOB_RECURSE sources "${ROOT}/mapping/*.h" "${ROOT}/mapping/*.hpp" "${ROOT}/mapping/*.cpp" "${ROOT}/mapping/*.cc")
+set(pattern "#include[ \t]*[<\"](boost/beast|boost/asio|png\\.h|opencv2/videoio|opencv2/highgui|server/|drivers/)")
+set(bad "")
+foreach(f ${sources})
+  file(STRINGS "${f}" hits REGEX "${pattern}")
+  if(hits)
+    list(APPEND bad "${f}: ${hits}")
+  endif()
+endforeach()
+list(LENGTH sources count)
+if(bad)
+  message(FATAL_ERROR "mapping/ must stay pure; forbidden includes:\n${bad}")
+endif()
+message(STATUS "checked ${count} files under mapping/: no forbidden include")

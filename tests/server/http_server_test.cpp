@@ -1,0 +1,79 @@
+// The one loopback test of the HTTP wiring; handlers themselves are tested without sockets.
+
+#include "server/http/http_server.h"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+namespace richmap::server {
+namespace {
+
+// A blocking loopback client: sends bytes, reads until the server closes or `limit` bytes.
+std::string Exchange(int port, const std::string& request, std::size_t limit = 1 << 20) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  REQUIRE(fd >= 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  REQUIRE(connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0);
+  std::size_t sent = 0;
+  while (sent < request.size()) {
+    const ssize_t n = send(fd, request.data() + sent, request.size() - sent, MSG_NOSIGNAL);
+    if (n <= 0) break;  // the server may close early on an oversized request
+    sent += static_cast<std::size_t>(n);
+  }
+  shutdown(fd, SHUT_WR);
+  std::string response;
+  char buffer[4096];
+  while (response.size() < limit) {
+    const ssize_t n = recv(fd, buffer, sizeof(buffer), 0);
+    if (n <= 0) break;
+    response.append(buffer, static_cast<std::size_t>(n));
+  }
+  close(fd);
+  return response;
+}
+
+TEST_CASE("HttpServer answers on loopback, limits request size, and survives garbage", "[server]") {
+  HttpServerOptions options;
+  options.address = "127.0.0.1";
+  options.port = 0;
+  HttpServer server(options, [](const HttpRequest& r) {
+    HttpResponse response;
+    response.body = "{\"path\":\"" + r.Path() + "\"}";
+    return response;
+  });
+  REQUIRE(server.Start().ok());
+  REQUIRE(server.port() > 0);
+
+  const std::string ok = Exchange(server.port(), "GET /api/v1/status HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+  CHECK_THAT(ok, Catch::StartsWith("HTTP/1.1 200"));
+  CHECK_THAT(ok, Catch::Contains("{\"path\":\"/api/v1/status\"}"));
+
+  const std::string big = "POST /x HTTP/1.1\r\nHost: x\r\nContent-Length: 10000000\r\n\r\n" + std::string(200000, 'a');
+  CHECK_THAT(Exchange(server.port(), big), Catch::StartsWith("HTTP/1.1 413"));
+
+  const std::string huge_header = "GET / HTTP/1.1\r\nX: " + std::string(100000, 'b') + "\r\n\r\n";
+  CHECK_THAT(Exchange(server.port(), huge_header), Catch::StartsWith("HTTP/1.1 413"));
+
+  // Garbage is dropped without a reply, and the server keeps serving.
+  CHECK(Exchange(server.port(), std::string("\x16\x03\x01\x00\xff garbage\r\n\r\n", 20)).empty());
+  CHECK_THAT(Exchange(server.port(), "GET /again HTTP/1.1\r\nConnection: close\r\n\r\n"), Catch::Contains("/again"));
+
+  // A second server on the same port fails with a message naming the port.
+  HttpServerOptions taken = options;
+  taken.port = server.port();
+  HttpServer second(taken, [](const HttpRequest&) { return HttpResponse{}; });
+  const Status s = second.Start();
+  REQUIRE_FALSE(s.ok());
+  CHECK_THAT(s.message(), Catch::Contains(std::to_string(server.port())));
+  server.Stop();
+}
+
+}  // namespace
+}  // namespace richmap::server
