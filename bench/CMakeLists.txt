@@ -1,1 +1,5 @@
-
+# bench/: programs that print figures (speed, memory); docs/benchmarks.md records them.
+add_executable(simulator_bench simulator_bench.cpp)
+target_link_libraries(simulator_bench PRIVATE richmap_simulator)
+add_executable(carmen_bench carmen_bench.cpp)
+target_link_libraries(carmen_bench PRIVATE richmap_replay richmap_simulator)

@@ -47,7 +47,7 @@ CameraRenderer::CameraRenderer(const CameraIntrinsics& intrinsics, const Mountin
     const int b = static_cast<int>((azimuth[i] - lo) / std::max(hi - lo, 1e-12) * bins);
     bin_of_pixel_[i] = static_cast<std::uint16_t>(std::clamp(b, 0, bins - 1));
   }
-  bin_hits_.resize(bins);
+  bin_surfaces_.resize(bins);
 }
 
 void CameraRenderer::Trace(const World& world, const SceneGeometry& geometry,
@@ -56,54 +56,72 @@ void CameraRenderer::Trace(const World& world, const SceneGeometry& geometry,
   const std::size_t n = static_cast<std::size_t>(w) * h;
   out->width = w;
   out->height = h;
-  out->surface.assign(n, SurfaceBuffer::kNothing);
-  out->distance_meters.assign(n, 0.0f);
-  out->facing.assign(n, 1.0f);
-  out->height_fraction.assign(n, 0.0f);
-  out->through_glass.assign(n, 0);
+  out->surface.resize(n);
+  out->distance_meters.resize(n);
+  out->facing.resize(n);
+  out->height_fraction.resize(n);
+  out->through_glass.resize(n);
 
   const Eigen::Vector2d origin =
       map_from_robot * Eigen::Vector2d(mounting_.x_meters, mounting_.y_meters);
   const double cz = mounting_.z_meters;
   const double ceiling = world.ceiling_height_meters;
-  const double c = std::cos(map_from_robot.theta_radians), s = std::sin(map_from_robot.theta_radians);
-  for (std::size_t b = 0; b < bin_hits_.size(); ++b) {
+  // Per bin: the surfaces its ray crosses, reduced to what the per-pixel loop needs.
+  std::vector<RayHit> hits;
+  for (std::size_t b = 0; b < bin_surfaces_.size(); ++b) {
     const double a = map_from_robot.theta_radians + bin_azimuth_radians_[b];
-    geometry.CastAll(origin, Eigen::Vector2d(std::cos(a), std::sin(a)), kMaxDistanceMeters, &bin_hits_[b]);
+    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    geometry.CastAll(origin, dir, kMaxDistanceMeters, &hits);
+    auto& surfaces = bin_surfaces_[b];
+    surfaces.clear();
+    for (const RayHit& hit : hits) {
+      BinSurface s;
+      s.distance_meters = static_cast<float>(hit.distance_meters);
+      s.facing = static_cast<float>(std::abs(hit.normal.dot(dir)));
+      if (hit.object >= 0) {
+        s.top_meters = static_cast<float>(world.objects[hit.object].height_meters);
+        s.code = SurfaceBuffer::kObjectBase + hit.object;
+      } else {
+        s.top_meters = static_cast<float>(world.walls[hit.wall].height_meters);
+        s.code = hit.wall;
+        s.transparent = world.walls[hit.wall].material == Material::kGlass && !glass_opaque;
+      }
+      surfaces.push_back(s);
+    }
   }
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d dir(c * cos_azimuth_[i] - s * sin_azimuth_[i],
-                              s * cos_azimuth_[i] + c * sin_azimuth_[i]);
-    const double slope = slope_[i];
-    const double floor_d = slope < 0.0 ? cz / -slope : std::numeric_limits<double>::infinity();
-    const double ceiling_d = slope > 0.0 ? (ceiling - cz) / slope : std::numeric_limits<double>::infinity();
-    const double plane_d = std::min(floor_d, ceiling_d);
+    const float slope = slope_[i];
+    const float floor_d = slope < 0.0f ? static_cast<float>(cz) / -slope : std::numeric_limits<float>::infinity();
+    const float ceiling_d =
+        slope > 0.0f ? static_cast<float>(ceiling - cz) / slope : std::numeric_limits<float>::infinity();
+    const float plane_d = std::min(floor_d, ceiling_d);
     std::int32_t code = SurfaceBuffer::kNothing;
-    double distance = plane_d;
-    for (const RayHit& hit : bin_hits_[bin_of_pixel_[i]]) {
-      Eigen::Vector2d normal;
-      const double t = geometry.DistanceTo(hit, origin, dir, &normal);
-      if (t < 0.0) continue;
-      if (t >= plane_d) break;
-      const double z = cz + slope * t;
-      const double top = hit.object >= 0 ? world.objects[hit.object].height_meters
-                                         : world.walls[hit.wall].height_meters;
-      if (z < 0.0 || z > top) continue;
-      if (hit.wall >= 0 && world.walls[hit.wall].material == Material::kGlass && !glass_opaque) {
-        out->through_glass[i] = 1;
+    float distance = plane_d, facing = 1.0f, fraction = 0.0f;
+    std::uint8_t through_glass = 0;
+    // The bin's distance stands for the pixel's: bins are a quarter pixel wide, so the
+    // error is about a millimetre at 10 m, and the per-pixel work stays a few multiplies.
+    for (const BinSurface& s : bin_surfaces_[bin_of_pixel_[i]]) {
+      if (s.distance_meters >= plane_d) break;
+      const float z = static_cast<float>(cz) + slope * s.distance_meters;
+      if (z < 0.0f || z > s.top_meters) continue;
+      if (s.transparent) {
+        through_glass = 1;
         continue;
       }
-      code = hit.object >= 0 ? SurfaceBuffer::kObjectBase + hit.object : hit.wall;
-      distance = t;
-      out->facing[i] = static_cast<float>(std::abs(normal.dot(dir)));
-      out->height_fraction[i] = static_cast<float>(z / top);
+      code = s.code;
+      distance = s.distance_meters;
+      facing = s.facing;
+      fraction = z / s.top_meters;
       break;
     }
     if (code == SurfaceBuffer::kNothing && std::isfinite(plane_d)) {
       code = floor_d < ceiling_d ? SurfaceBuffer::kFloor : SurfaceBuffer::kCeiling;
     }
     out->surface[i] = code;
-    out->distance_meters[i] = std::isfinite(distance) ? static_cast<float>(distance) : 0.0f;
+    out->distance_meters[i] = std::isfinite(distance) ? distance : 0.0f;
+    out->facing[i] = facing;
+    out->height_fraction[i] = fraction;
+    out->through_glass[i] = through_glass;
   }
 }
 

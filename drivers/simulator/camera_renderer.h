@@ -2,8 +2,8 @@
 // CameraRenderer: draws what a camera on the robot sees of the scene — which surface each
 // pixel shows and how far away — then shades it as a visible image or a thermal image.
 // Walls and objects are vertical, so each pixel's ray is split into its azimuth (cast in
-// 2-D, once per column bin and refined per pixel) and its slope (which gives the height at
-// which it meets a surface): far cheaper than a 3-D ray per pixel, and exact.
+// 2-D once per quarter-pixel-wide azimuth bin) and its slope (which gives the height at
+// which it meets a surface): far cheaper than a 3-D ray per pixel, and within a millimetre.
 
 #include <cstdint>
 #include <random>
@@ -64,7 +64,14 @@ class CameraRenderer {
   std::vector<float> cos_azimuth_, sin_azimuth_, slope_;
   std::vector<std::uint16_t> bin_of_pixel_;
   std::vector<double> bin_azimuth_radians_;
-  std::vector<std::vector<RayHit>> bin_hits_;  // scratch, reused across frames
+  struct BinSurface {
+    float distance_meters;
+    float top_meters;
+    float facing;  // |cos| between the bin's ray and the surface normal
+    std::int32_t code;
+    bool transparent = false;  // glass, for a camera that sees through it
+  };
+  std::vector<std::vector<BinSurface>> bin_surfaces_;  // scratch, reused across frames
 };
 
 }  // namespace richmap::sim

@@ -82,16 +82,12 @@ SceneState EvaluateScene(const World& world, double time_seconds) {
 }
 
 SceneGeometry::SceneGeometry(const World& world, const SceneState& state) {
-  first_segment_of_wall_.assign(world.walls.size(), 0);
-  segment_count_of_wall_.assign(world.walls.size(), 0);
   for (std::size_t w = 0; w < world.walls.size(); ++w) {
-    first_segment_of_wall_[w] = static_cast<int>(segments_.size());
     if (!state.wall_standing[w]) continue;
     const auto& p = world.walls[w].points;
     for (std::size_t i = 1; i < p.size(); ++i) {
       segments_.push_back({p[i - 1], p[i], static_cast<int>(w)});
     }
-    segment_count_of_wall_[w] = static_cast<int>(p.size()) - 1;
   }
   for (std::size_t o = 0; o < world.objects.size(); ++o) {
     if (!state.object_present[o]) continue;
@@ -108,43 +104,15 @@ void SceneGeometry::CastAll(const Eigen::Vector2d& origin, const Eigen::Vector2d
     const Segment& s = segments_[i];
     const double t = IntersectSegment(origin, d, s.a, s.b, &normal);
     if (t > 0.0 && t <= max_distance_meters) {
-      hits->push_back({t, s.wall, static_cast<int>(i), -1, normal});
+      hits->push_back({t, s.wall, -1, normal});
     }
   }
   for (const Disc& c : discs_) {
     const double t = IntersectDisc(origin, d, c.center, c.radius, &normal);
-    if (t > 0.0 && t <= max_distance_meters) hits->push_back({t, -1, -1, c.object, normal});
+    if (t > 0.0 && t <= max_distance_meters) hits->push_back({t, -1, c.object, normal});
   }
   std::sort(hits->begin(), hits->end(),
             [](const RayHit& a, const RayHit& b) { return a.distance_meters < b.distance_meters; });
-}
-
-double SceneGeometry::DistanceTo(const RayHit& surface, const Eigen::Vector2d& origin,
-                                 const Eigen::Vector2d& d, Eigen::Vector2d* normal) const {
-  if (surface.object >= 0) {
-    for (const Disc& c : discs_) {
-      if (c.object == surface.object) return IntersectDisc(origin, d, c.center, c.radius, normal);
-    }
-    return -1.0;
-  }
-  if (surface.segment >= 0) {
-    const Segment& s = segments_[surface.segment];
-    const double t = IntersectSegment(origin, d, s.a, s.b, normal);
-    if (t > 0.0) return t;
-  }
-  // Past the segment's end (a corner between two pixels' rays): the nearest crossing of
-  // any segment of the same wall, since polylines bend.
-  double best = -1.0;
-  Eigen::Vector2d n;
-  const int first = first_segment_of_wall_[surface.wall];
-  for (int i = first; i < first + segment_count_of_wall_[surface.wall]; ++i) {
-    const double t = IntersectSegment(origin, d, segments_[i].a, segments_[i].b, &n);
-    if (t > 0.0 && (best < 0.0 || t < best)) {
-      best = t;
-      if (normal != nullptr) *normal = n;
-    }
-  }
-  return best;
 }
 
 }  // namespace richmap::sim

@@ -25,7 +25,6 @@ SceneState EvaluateScene(const World& world, double time_seconds);
 struct RayHit {
   double distance_meters = 0.0;  // along the (unit) ray direction, in the plane
   int wall = -1;                 // index into World::walls, or -1
-  int segment = -1;              // index into SceneGeometry::segments(), with wall
   int object = -1;               // index into World::objects, or -1
   Eigen::Vector2d normal = Eigen::Vector2d::Zero();  // unit, facing the ray origin
 };
@@ -37,11 +36,6 @@ class SceneGeometry {
   // Every surface the ray crosses within max_distance, nearest first.
   void CastAll(const Eigen::Vector2d& origin, const Eigen::Vector2d& unit_direction,
                double max_distance_meters, std::vector<RayHit>* hits) const;
-
-  // Distance along a ray to one given surface, or a negative value if the ray misses it.
-  // Lets the renderer refine per pixel the hit it found per column.
-  double DistanceTo(const RayHit& surface, const Eigen::Vector2d& origin,
-                    const Eigen::Vector2d& unit_direction, Eigen::Vector2d* normal) const;
 
   struct Segment {
     Eigen::Vector2d a, b;
@@ -58,8 +52,6 @@ class SceneGeometry {
  private:
   std::vector<Segment> segments_;
   std::vector<Disc> discs_;
-  std::vector<int> first_segment_of_wall_;  // for DistanceTo on polylines
-  std::vector<int> segment_count_of_wall_;
 };
 
 }  // namespace richmap::sim

@@ -44,3 +44,28 @@ TEST_CASE("Simulator options JSON overrides defaults and names unknown or bad ke
 
 }  // namespace
 }  // namespace richmap::sim
+
+#include <fstream>
+#include <sstream>
+
+namespace richmap::sim {
+namespace {
+
+TEST_CASE("config/simulator.json parses and spells out the compiled-in defaults", "[drivers][simulator]") {
+  std::ifstream in(std::string(RICHMAP_SOURCE_DIR) + "/config/simulator.json");
+  REQUIRE(in);
+  std::ostringstream text;
+  text << in.rdbuf();
+  StatusOr<SimulatorOptions> o = ParseSimulatorOptionsJson(text.str(), "config/simulator.json");
+  REQUIRE(o.ok());
+  const SimulatorOptions d;
+  CHECK(o->laser.beam_count == d.laser.beam_count);
+  CHECK(o->laser.mounting.z_meters == d.laser.mounting.z_meters);
+  CHECK(o->thermal.noise_stddev_celsius == d.thermal.noise_stddev_celsius);
+  CHECK(o->camera.mounting.z_meters == d.camera.mounting.z_meters);
+  CHECK(o->odometry.drift_degrees_per_meter == d.odometry.drift_degrees_per_meter);
+  CHECK(o->teleop_timeout_seconds == d.teleop_timeout_seconds);
+}
+
+}  // namespace
+}  // namespace richmap::sim
