@@ -9,6 +9,7 @@ add_library(richmap_mapping STATIC
   sensor/sensor_source.cpp
   sensor/sensor_health.cpp
   calibration/camera_model.cpp
+  evaluation/trajectory_metrics.cpp
 )
 target_link_libraries(richmap_mapping PUBLIC
   Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d

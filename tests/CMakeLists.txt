@@ -23,6 +23,7 @@ richmap_test(mapping_tests
     mapping/sensor/jpeg_codec_test.cpp
     mapping/sensor/sensor_health_test.cpp
     mapping/calibration/camera_model_test.cpp
+    mapping/evaluation/trajectory_metrics_test.cpp
   LIBS richmap_mapping opencv_calib3d)
 
 richmap_test(drivers_tests

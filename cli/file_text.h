@@ -1,0 +1,21 @@
+#pragma once
+// Reads a whole text file for the subcommands; the error names the path.
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "mapping/common/status.h"
+
+namespace richmap::cli {
+
+inline StatusOr<std::string> ReadTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return Status::Error(path + ": cannot open");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return Status::Error(path + ": read failed");
+  return text.str();
+}
+
+}  // namespace richmap::cli
