@@ -12,6 +12,7 @@ namespace richmap::cli {
 int RunServe(const std::vector<std::string>& args);
 int RunSim(const std::vector<std::string>& args);
 int RunEval(const std::vector<std::string>& args);
+int RunSlam(const std::vector<std::string>& args);
 
 // The simulator options: the built-in defaults, overridden by a config file if given.
 StatusOr<sim::SimulatorOptions> LoadSimulatorOptions(const std::string& config_path);

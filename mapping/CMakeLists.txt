@@ -10,6 +10,11 @@ add_library(richmap_mapping STATIC
   sensor/sensor_health.cpp
   calibration/camera_model.cpp
   evaluation/trajectory_metrics.cpp
+  grid/occupancy_grid.cpp
+  slam/motion_model.cpp
+  slam/scan_matcher.cpp
+  slam/correlative_matcher.cpp
+  slam/rbpf_slam.cpp
 )
 target_link_libraries(richmap_mapping PUBLIC
   Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d

@@ -1,0 +1,151 @@
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/flags.h"
+#include "drivers/replay/carmen_reader.h"
+#include "mapping/slam/rbpf_slam.h"
+#include "runtime/thread_pool.h"
+#include "server/export/map_image.h"
+
+namespace richmap::cli {
+namespace {
+
+// A pose estimate expressed against a trajectory node, resolved once the final best
+// trajectory is known.
+struct PendingPose {
+  double stamp_seconds;
+  int node_index;
+  Rigid2 node_from_robot;
+};
+
+double PeakMemoryMegabytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+}  // namespace
+
+int RunSlam(const std::vector<std::string>& args) {
+  Flags flags("slam",
+              "Maps a CARMEN log offline with the RBPF (GMapping's algorithm with the improved proposal),\n"
+              "with or without odometry. Writes the best particle's final trajectory — one pose per scan of the\n"
+              "log, processed or not, and one per ODOM stamp when the log has odometry — and its map as\n"
+              "PGM + YAML (ROS map_server) and PNG.");
+  flags.String("log", "", "CARMEN log (plain or .gz)", /*required=*/true);
+  flags.Bool("no-odometry", "ignore odometry: a correlative scan-to-map search gives the motion prior");
+  flags.Int("particles", 30, "number of particles");
+  flags.Int("seed", 1, "random seed");
+  flags.Int("threads", 0, "worker threads (0 = one per core)");
+  flags.Double("fov-degrees", 180.0, "field of view of FLASER/RLASER scans");
+  flags.Double("max-range", 30.0, "beams are used up to this range (m)");
+  flags.String("out-trajectory", "", "write the trajectory here (t x y theta per line)");
+  flags.String("out-map", "", "write PREFIX.pgm, PREFIX.yaml, PREFIX.png");
+  if (Status s = flags.Parse(args); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    return 2;
+  }
+  if (flags.help_requested()) {
+    std::cout << flags.Usage();
+    return 0;
+  }
+  SlamOptions options;
+  options.particles = static_cast<int>(flags.GetInt("particles"));
+  options.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
+  options.use_odometry = !flags.GetBool("no-odometry");
+  options.max_usable_range_meters = flags.GetDouble("max-range");
+  if (Status s = options.Validate(); !s.ok()) {
+    std::cerr << "slam: " << s.message() << "\n";
+    return 2;
+  }
+  carmen::ReaderOptions reader_options;
+  reader_options.parse.flaser_field_of_view_degrees = flags.GetDouble("fov-degrees");
+  StatusOr<carmen::LogContents> log = carmen::ReadLog(flags.GetString("log"), reader_options);
+  if (!log.ok()) {
+    std::cerr << "slam: " << log.status().message() << "\n";
+    return 1;
+  }
+  for (const auto& e : log->errors) std::cerr << "slam: skipped " << e << "\n";
+
+  ThreadPool pool(static_cast<int>(flags.GetInt("threads")));
+  RbpfSlam slam(options, [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); });
+  std::vector<PendingPose> pending;
+  std::optional<Rigid2> odometry;
+  std::size_t scans_total = 0;
+  for (const auto& m : log->messages) scans_total += std::holds_alternative<LaserScan>(m);
+  const bool progress = isatty(STDERR_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t scans_seen = 0;
+  double first_stamp = -1, last_stamp = 0;
+  for (const SensorMessage& m : log->messages) {
+    const double stamp = StampSeconds(m);
+    if (first_stamp < 0) first_stamp = stamp;
+    last_stamp = std::max(last_stamp, stamp);
+    if (const auto* odom = std::get_if<Odometry>(&m)) {
+      if (!options.use_odometry) continue;
+      odometry = odom->odom_from_robot;
+      if (slam.statistics().processed > 0) {
+        pending.push_back({stamp, slam.last_processed_node_index(),
+                           slam.odometry_at_last_processed_node().inverse() * odom->odom_from_robot});
+      }
+      continue;
+    }
+    const auto& scan = std::get<LaserScan>(m);
+    ++scans_seen;
+    // A laser line carries the odometry of its own moment; prefer it to the last ODOM line.
+    std::optional<Rigid2> scan_odometry = scan.odom_from_robot ? scan.odom_from_robot : odometry;
+    StatusOr<bool> processed = slam.AddScan(scan, options.use_odometry ? scan_odometry : std::nullopt);
+    if (!processed.ok()) {
+      std::cerr << "slam: " << flags.GetString("log") << ": scan " << scans_seen << ": " << processed.status().message() << "\n";
+      continue;
+    }
+    pending.push_back({stamp, slam.latest_node_index(), slam.latest_node_from_robot()});
+    if (progress && (scans_seen % 10 == 0 || scans_seen == scans_total)) {
+      const int width = 40, done = static_cast<int>(width * scans_seen / std::max<std::size_t>(1, scans_total));
+      std::fprintf(stderr, "\r[%s%s] %zu/%zu scans", std::string(done, '#').c_str(), std::string(width - done, ' ').c_str(),
+                   scans_seen, scans_total);
+    }
+  }
+  if (progress) std::fprintf(stderr, "\n");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const std::vector<Rigid2> nodes = slam.BestTrajectory();
+  if (!flags.GetString("out-trajectory").empty()) {
+    std::ofstream out(flags.GetString("out-trajectory"));
+    if (!out) {
+      std::cerr << "slam: cannot write " << flags.GetString("out-trajectory") << "\n";
+      return 1;
+    }
+    out << "# richmap slam: best particle's trajectory, t x y theta\n";
+    char line[160];
+    for (const PendingPose& p : pending) {
+      if (p.node_index < 0 || p.node_index >= static_cast<int>(nodes.size())) continue;
+      const Rigid2 pose = nodes[p.node_index] * p.node_from_robot;
+      std::snprintf(line, sizeof(line), "%.6f %.6f %.6f %.6f\n", p.stamp_seconds, pose.x_meters, pose.y_meters, pose.theta_radians);
+      out << line;
+    }
+  }
+  if (!flags.GetString("out-map").empty()) {
+    const GridImage image = RenderOccupancy(slam.particle(slam.best_particle()).grid, 205);
+    if (Status s = server::WriteOccupancyMap(image, flags.GetString("out-map")); !s.ok()) {
+      std::cerr << "slam: " << s.message() << "\n";
+      return 1;
+    }
+  }
+  const SlamStatistics& st = slam.statistics();
+  const double data_seconds = last_stamp - first_stamp;
+  std::fprintf(stderr,
+               "slam: %d scans, %d processed, %d rejected, %d resamplings; %.1f s of data in %.1f s wall "
+               "(%.1fx real time); %d particles on %d threads; peak memory %.0f MB\n",
+               st.scans, st.processed, st.rejected, st.resamples, data_seconds, wall, data_seconds / std::max(wall, 1e-9),
+               options.particles, pool.size(), PeakMemoryMegabytes());
+  return 0;
+}
+
+}  // namespace richmap::cli

@@ -1,0 +1,97 @@
+#include "mapping/grid/occupancy_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace richmap {
+
+Rigid2 RobotFromLaser(const LaserScan& scan) {
+  return Rigid2{scan.robot_from_laser.x_meters, scan.robot_from_laser.y_meters, scan.robot_from_laser.yaw_radians};
+}
+
+void InsertScan(const LaserScan& scan, const Rigid2& map_from_robot, const InsertionOptions& options,
+                OccupancyGrid* grid) {
+  const Rigid2 map_from_laser = map_from_robot * RobotFromLaser(scan);
+  const Eigen::Vector2i start = grid->CellOf(map_from_laser.translation());
+  for (std::size_t i = 0; i < scan.beam_count(); i += std::max(1, options.beam_stride)) {
+    const float r = scan.range_meters[i];
+    const bool is_return = scan.HasReturn(i);
+    // No echo: nothing is known along the beam (it may have hit glass or a dark surface).
+    if (!is_return) continue;
+    const bool hit = r <= options.max_usable_range_meters;
+    const double length = std::min<double>(r, options.max_usable_range_meters);
+    const double angle = map_from_laser.theta_radians + scan.BeamAngleRadians(i);
+    const Eigen::Vector2d end_point = map_from_laser.translation() + length * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    const Eigen::Vector2i end = grid->CellOf(end_point);
+    // Bresenham from the laser's cell to the endpoint's; every cell but the last is free.
+    int x = start.x(), y = start.y();
+    const int dx = std::abs(end.x() - x), dy = -std::abs(end.y() - y);
+    const int sx = x < end.x() ? 1 : -1, sy = y < end.y() ? 1 : -1;
+    int error = dx + dy;
+    while (x != end.x() || y != end.y()) {
+      OccupancyCell& c = grid->Mutable({x, y});
+      if (c.visits < 65535) ++c.visits;
+      const int e2 = 2 * error;
+      if (e2 >= dy) {
+        error += dy;
+        x += sx;
+      }
+      if (e2 <= dx) {
+        error += dx;
+        y += sy;
+      }
+    }
+    OccupancyCell& c = grid->Mutable(end);
+    if (c.visits < 65535) ++c.visits;
+    if (hit && c.hits < 65535) {
+      ++c.hits;
+      const Eigen::Vector2d offset = end_point - grid->CellCenter(end);
+      c.hit_sum_x += static_cast<float>(offset.x());
+      c.hit_sum_y += static_cast<float>(offset.y());
+    }
+  }
+}
+
+Eigen::Vector2d HitMean(const OccupancyGrid& grid, const Eigen::Vector2i& cell) {
+  const OccupancyCell& c = grid.Get(cell);
+  const Eigen::Vector2d center = grid.CellCenter(cell);
+  if (c.hits == 0) return center;
+  return center + Eigen::Vector2d(c.hit_sum_x, c.hit_sum_y) / c.hits;
+}
+
+GridImage RenderOccupancy(const OccupancyGrid& grid, std::uint8_t unknown_value) {
+  constexpr int kTile = OccupancyGrid::kTileSize;
+  GridImage image;
+  const Eigen::Vector2i t0 = grid.min_tile(), count = grid.tile_count();
+  // Crop to the tiles that hold data.
+  int min_tx = INT32_MAX, min_ty = INT32_MAX, max_tx = INT32_MIN, max_ty = INT32_MIN;
+  for (int ty = t0.y(); ty < t0.y() + count.y(); ++ty) {
+    for (int tx = t0.x(); tx < t0.x() + count.x(); ++tx) {
+      if (grid.FindTile(tx, ty) == nullptr) continue;
+      min_tx = std::min(min_tx, tx);
+      min_ty = std::min(min_ty, ty);
+      max_tx = std::max(max_tx, tx);
+      max_ty = std::max(max_ty, ty);
+    }
+  }
+  if (min_tx > max_tx) return image;
+  const int width = (max_tx - min_tx + 1) * kTile, height = (max_ty - min_ty + 1) * kTile;
+  image.geometry.resolution_meters = grid.resolution_meters();
+  image.geometry.origin_x_meters = min_tx * kTile * grid.resolution_meters();
+  image.geometry.origin_y_meters = min_ty * kTile * grid.resolution_meters();
+  image.geometry.width_cells = width;
+  image.geometry.height_cells = height;
+  image.pixels.assign(static_cast<std::size_t>(width) * height, unknown_value);
+  for (int row = 0; row < height; ++row) {
+    const int cy = min_ty * kTile + (height - 1 - row);
+    for (int col = 0; col < width; ++col) {
+      const OccupancyCell& c = grid.Get({min_tx * kTile + col, cy});
+      if (!c.known()) continue;
+      image.pixels[static_cast<std::size_t>(row) * width + col] =
+          static_cast<std::uint8_t>(std::lround(254.0 * (1.0 - c.occupancy())));
+    }
+  }
+  return image;
+}
+
+}  // namespace richmap

@@ -1,0 +1,202 @@
+#include "mapping/slam/rbpf_slam.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+namespace richmap {
+
+void SequentialFor(int count, const std::function<void(int)>& body) {
+  for (int i = 0; i < count; ++i) body(i);
+}
+
+Status SlamOptions::Validate() const {
+  if (particles < 1 || particles > 1000) return Status::Error("slam.particles: must be 1..1000");
+  if (!(resolution_meters >= 0.01 && resolution_meters <= 1.0)) return Status::Error("slam.resolution_meters: must be in [0.01, 1]");
+  if (!(linear_update_meters >= 0.0) || !(angular_update_radians >= 0.0)) {
+    return Status::Error("slam.linear_update_meters/angular_update_radians: must be >= 0");
+  }
+  if (!(resample_threshold > 0.0 && resample_threshold <= 1.0)) return Status::Error("slam.resample_threshold: must be in (0, 1]");
+  if (!(max_usable_range_meters > 0.5)) return Status::Error("slam.max_usable_range_meters: must be > 0.5");
+  if (!(likelihood_gain >= 1.0)) return Status::Error("slam.likelihood_gain: must be >= 1");
+  for (const Status& s : {motion.Validate(), matcher.Validate(), correlative.Validate()}) {
+    if (!s.ok()) return s;
+  }
+  return Status::Ok();
+}
+
+RbpfSlam::RbpfSlam(const SlamOptions& options, ParallelFor parallel)
+    : options_(options),
+      parallel_(std::move(parallel)),
+      motion_(options.motion),
+      matcher_([&] {
+        ScanMatcherOptions m = options.matcher;
+        m.max_usable_range_meters = options.max_usable_range_meters;
+        return m;
+      }()),
+      correlative_(options.correlative),
+      resample_rng_(options.seed) {
+  insertion_.max_usable_range_meters = options.max_usable_range_meters;
+  particles_.resize(options.particles, Particle{Rigid2{}, 0.0, OccupancyGrid(options.resolution_meters), nullptr});
+}
+
+int RbpfSlam::best_particle() const {
+  int best = 0;
+  for (int i = 1; i < particle_count(); ++i) {
+    if (particles_[i].log_weight > particles_[best].log_weight) best = i;
+  }
+  return best;
+}
+
+std::vector<Rigid2> RbpfSlam::BestTrajectory() const {
+  std::vector<Rigid2> poses(node_count_);
+  for (const TrajectoryNode* n = particles_[best_particle()].node.get(); n != nullptr; n = n->parent.get()) {
+    poses[n->index] = n->pose;
+  }
+  return poses;
+}
+
+StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot) {
+  if (Status s = ValidateLaserScan(scan); !s.ok()) {
+    ++statistics_.rejected;
+    return s;
+  }
+  if (options_.use_odometry && !odom_from_robot) {
+    ++statistics_.rejected;
+    return Status::Error("slam: scan at t=" + std::to_string(scan.stamp_seconds) + " has no odometry pose (use --no-odometry)");
+  }
+  ++statistics_.scans;
+  const PreparedScan prepared = matcher_.Prepare(scan, options_.resolution_meters);
+  auto shared_scan = std::make_shared<const LaserScan>(scan);
+
+  if (!initialized_) {
+    // The first reading fixes the map frame; every particle shares its one map.
+    const Rigid2 start = options_.use_odometry ? *odom_from_robot : Rigid2{};
+    OccupancyGrid grid(options_.resolution_meters);
+    InsertScan(scan, start, insertion_, &grid);
+    auto node = std::make_shared<const TrajectoryNode>(TrajectoryNode{0, scan.stamp_seconds, start, shared_scan, nullptr});
+    for (Particle& p : particles_) p = Particle{start, 0.0, grid, node};
+    odometry_at_node_ = odom_from_robot.value_or(Rigid2{});
+    node_count_ = 1;
+    latest_node_index_ = 0;
+    latest_node_from_robot_ = Rigid2{};
+    initialized_ = true;
+    ++statistics_.processed;
+    return true;
+  }
+
+  const Particle& best = particles_[best_particle()];
+  Rigid2 increment;
+  if (options_.use_odometry) {
+    increment = odometry_at_node_.inverse() * *odom_from_robot;
+  } else {
+    const CorrelativeResult match = correlative_.Match(best.grid, prepared, best.pose);
+    increment = best.pose.inverse() * match.pose;
+  }
+  latest_node_index_ = best.node->index;
+  latest_node_from_robot_ = increment;
+  const double moved = std::hypot(increment.x_meters, increment.y_meters);
+  if (moved < options_.linear_update_meters && std::abs(increment.theta_radians) < options_.angular_update_radians) {
+    return false;
+  }
+
+  const int node_index = node_count_++;
+  parallel_(particle_count(), [&](int i) { ProcessParticle(i, prepared, increment, shared_scan, node_index); });
+  if (odom_from_robot) odometry_at_node_ = *odom_from_robot;
+
+  // Normalise in log space, then resample if the particles have degenerated.
+  double max_log = -1e300;
+  for (const Particle& p : particles_) max_log = std::max(max_log, p.log_weight);
+  double sum = 0.0, sum2 = 0.0;
+  for (Particle& p : particles_) {
+    p.log_weight -= max_log;
+    sum += std::exp(p.log_weight);
+  }
+  for (Particle& p : particles_) {
+    p.log_weight -= std::log(sum);
+    sum2 += std::exp(2.0 * p.log_weight);
+  }
+  statistics_.last_neff = 1.0 / sum2;
+  if (statistics_.last_neff < options_.resample_threshold * particle_count()) Resample();
+  ++statistics_.processed;
+  latest_node_index_ = node_index;
+  latest_node_from_robot_ = Rigid2{};
+  return true;
+}
+
+void RbpfSlam::ProcessParticle(int i, const PreparedScan& prepared, const Rigid2& increment,
+                               const std::shared_ptr<const LaserScan>& scan, int node_index) {
+  Particle& p = particles_[i];
+  // A random stream per (reading, particle): results do not depend on thread scheduling.
+  std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(node_index) * 1000003ull + i);
+  const Rigid2 previous = p.pose;
+  const Rigid2 predicted = motion_.Sample(previous, increment, rng);
+  const MatchResult match = matcher_.Optimize(p.grid, prepared, predicted);
+  const double gain = options_.likelihood_gain;
+  const bool trusted = !prepared.endpoints.empty() &&
+                       match.matched_beams >= options_.min_matched_fraction * prepared.endpoints.size();
+  Rigid2 pose = predicted;
+  if (!trusted) {
+    p.log_weight += matcher_.Evaluate(p.grid, prepared, predicted).log_likelihood / gain;
+  } else {
+    // Improved proposal: a Gaussian fitted to K poses around the mode.
+    const double dl = options_.proposal_linear_offset_meters, da = options_.proposal_angular_offset_radians;
+    std::vector<std::pair<Eigen::Vector3d, double>> samples;
+    double max_l = -1e300;
+    for (int ix = -1; ix <= 1; ++ix) {
+      for (int iy = -1; iy <= 1; ++iy) {
+        for (int it = -1; it <= 1; ++it) {
+          const Rigid2 x{match.pose.x_meters + ix * dl, match.pose.y_meters + iy * dl, match.pose.theta_radians + it * da};
+          const double l = matcher_.Evaluate(p.grid, prepared, x).log_likelihood / gain +
+                           motion_.LogLikelihood(previous, increment, x);
+          samples.emplace_back(Eigen::Vector3d(x.x_meters, x.y_meters, x.theta_radians), l);
+          max_l = std::max(max_l, l);
+        }
+      }
+    }
+    double eta = 0.0;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (auto& [x, l] : samples) {
+      l = std::exp(l - max_l);
+      eta += l;
+      mean += l * x;
+    }
+    mean /= eta;
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& [x, l] : samples) cov += l * (x - mean) * (x - mean).transpose();
+    cov /= eta;
+    cov += Eigen::Vector3d(1e-8, 1e-8, 1e-10).asDiagonal();
+    const Eigen::Matrix3d root = cov.llt().matrixL();
+    std::normal_distribution<double> n(0.0, 1.0);
+    const Eigen::Vector3d draw = mean + root * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    pose = Rigid2{draw.x(), draw.y(), NormalizeAngleRadians(draw.z())};
+    p.log_weight += std::log(eta) + max_l;
+  }
+  p.pose = pose;
+  InsertScan(*scan, pose, insertion_, &p.grid);
+  p.node = std::make_shared<const TrajectoryNode>(TrajectoryNode{node_index, scan->stamp_seconds, pose, scan, p.node});
+}
+
+void RbpfSlam::Resample() {
+  // Low-variance (systematic) resampling: one random offset, N evenly spaced pointers.
+  const int n = particle_count();
+  std::vector<double> cumulative(n);
+  double total = 0.0;
+  for (int i = 0; i < n; ++i) cumulative[i] = (total += std::exp(particles_[i].log_weight));
+  std::uniform_real_distribution<double> u(0.0, total / n);
+  double pointer = u(resample_rng_);
+  std::vector<Particle> next;
+  next.reserve(n);
+  int i = 0;
+  for (int k = 0; k < n; ++k) {
+    while (i < n - 1 && cumulative[i] < pointer) ++i;
+    next.push_back(particles_[i]);  // copies tile pointers only
+    next.back().log_weight = -std::log(static_cast<double>(n));
+    pointer += total / n;
+  }
+  particles_ = std::move(next);
+  ++statistics_.resamples;
+}
+
+}  // namespace richmap

@@ -1,0 +1,126 @@
+#pragma once
+// RbpfSlam: the Rao-Blackwellized particle filter of Grisetti, Stachniss and Burgard,
+// "Improved Techniques for Grid Mapping with Rao-Blackwellized Particle Filters" (IEEE T-RO
+// 23(1), 2007). Each particle carries a pose, a weight, its trajectory and its own
+// occupancy grid (tiles shared copy-on-write). Per processed reading:
+//   1. motion prior: odometry increment, or — without odometry — the increment a
+//      correlative scan-to-map search finds on the best particle's map;
+//   2. per particle: draw from the motion model, hill-climb the scan onto the particle's map;
+//   3. improved proposal: evaluate K poses around the match, fit a Gaussian to
+//      p(z | m, x) p(x | x', u), draw the new pose from it, multiply the weight by the
+//      normaliser eta (the sum of those K values);
+//   4. insert the scan into the particle's map;
+//   5. resample (low variance) when Neff < N * resample_threshold.
+// A reading is processed only after linear_update_meters or angular_update_radians of motion.
+// mapping/ owns no threads: per-particle work runs through the ParallelFor the caller gives.
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "mapping/grid/occupancy_grid.h"
+#include "mapping/sensor/laser_scan.h"
+#include "mapping/slam/correlative_matcher.h"
+#include "mapping/slam/motion_model.h"
+#include "mapping/slam/scan_matcher.h"
+
+namespace richmap {
+
+// Runs body(0..count-1), possibly concurrently; returns when all are done.
+using ParallelFor = std::function<void(int count, const std::function<void(int)>& body)>;
+void SequentialFor(int count, const std::function<void(int)>& body);
+
+struct SlamOptions {
+  int particles = 30;
+  double resolution_meters = 0.05;
+  double linear_update_meters = 0.25;
+  double angular_update_radians = DegreesToRadians(10.0);
+  double resample_threshold = 0.5;      // resample when Neff < N * this
+  double max_usable_range_meters = 30.0;  // beams are inserted up to here
+  double likelihood_gain = 3.0;         // weights use log-likelihood / gain: beams are not independent
+  double proposal_linear_offset_meters = 0.01;   // the K = 27 poses of the improved proposal
+  double proposal_angular_offset_radians = 0.005;
+  double min_matched_fraction = 0.25;   // below: the match is not trusted, keep the prior sample
+  bool use_odometry = true;
+  std::uint64_t seed = 1;
+  MotionModelOptions motion;
+  ScanMatcherOptions matcher;
+  CorrelativeMatcherOptions correlative;
+  Status Validate() const;
+};
+
+// One processed reading on a particle's trajectory; nodes are shared between particles
+// that descend from the same ancestor, and keep their readings for re-rendering.
+struct TrajectoryNode {
+  int index = 0;  // processed-reading number, the same across particles
+  double stamp_seconds = 0.0;
+  Rigid2 pose;
+  std::shared_ptr<const LaserScan> scan;
+  std::shared_ptr<const TrajectoryNode> parent;
+};
+
+struct Particle {
+  Rigid2 pose;
+  double log_weight = 0.0;
+  OccupancyGrid grid;
+  std::shared_ptr<const TrajectoryNode> node;
+};
+
+struct SlamStatistics {
+  int scans = 0;
+  int processed = 0;
+  int rejected = 0;
+  int resamples = 0;
+  double last_neff = 0.0;
+};
+
+class RbpfSlam {
+ public:
+  // `options` must have passed Validate().
+  explicit RbpfSlam(const SlamOptions& options, ParallelFor parallel = SequentialFor);
+
+  // Feeds one scan; `odom_from_robot` is required when options.use_odometry. Returns true
+  // when the scan was processed, false when the robot had not moved enough, or an error
+  // for an invalid scan (the map is left untouched).
+  StatusOr<bool> AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot);
+
+  int best_particle() const;
+  const Particle& particle(int i) const { return particles_[i]; }
+  int particle_count() const { return static_cast<int>(particles_.size()); }
+  const SlamStatistics& statistics() const { return statistics_; }
+
+  // The estimate for the latest scan, processed or not, as (node index, node_from_robot):
+  // composing the final best trajectory's node pose with it gives the scan's pose.
+  int latest_node_index() const { return latest_node_index_; }
+  const Rigid2& latest_node_from_robot() const { return latest_node_from_robot_; }
+  // The newest processed reading and the odometry there (odometry mode).
+  int last_processed_node_index() const { return node_count_ - 1; }
+  const Rigid2& odometry_at_last_processed_node() const { return odometry_at_node_; }
+
+  // Poses of the best particle's trajectory indexed by node index.
+  std::vector<Rigid2> BestTrajectory() const;
+
+ private:
+  void ProcessParticle(int i, const PreparedScan& prepared, const Rigid2& increment,
+                       const std::shared_ptr<const LaserScan>& scan, int node_index);
+  void Resample();
+
+  SlamOptions options_;
+  ParallelFor parallel_;
+  MotionModel motion_;
+  ScanMatcher matcher_;
+  CorrelativeMatcher correlative_;
+  InsertionOptions insertion_;
+  std::vector<Particle> particles_;
+  SlamStatistics statistics_;
+  bool initialized_ = false;
+  Rigid2 odometry_at_node_;
+  int node_count_ = 0;
+  int latest_node_index_ = -1;
+  Rigid2 latest_node_from_robot_;
+  std::mt19937_64 resample_rng_;
+};
+
+}  // namespace richmap

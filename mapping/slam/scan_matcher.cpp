@@ -1,0 +1,99 @@
+#include "mapping/slam/scan_matcher.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace richmap {
+
+Status ScanMatcherOptions::Validate() const {
+  if (!(score_sigma_meters > 0.0 && score_sigma_meters < 1.0)) return Status::Error("slam.matcher.score_sigma_meters: must be in (0, 1)");
+  if (!(likelihood_sigma_meters > 0.0 && likelihood_sigma_meters < 1.0)) {
+    return Status::Error("slam.matcher.likelihood_sigma_meters: must be in (0, 1)");
+  }
+  if (kernel_cells < 0 || kernel_cells > 5) return Status::Error("slam.matcher.kernel_cells: must be 0..5");
+  if (!(linear_step_meters > 0.0) || !(angular_step_radians > 0.0)) return Status::Error("slam.matcher: steps must be > 0");
+  if (refinements < 0 || refinements > 20) return Status::Error("slam.matcher.refinements: must be 0..20");
+  if (max_beams < 10) return Status::Error("slam.matcher.max_beams: must be >= 10");
+  return Status::Ok();
+}
+
+PreparedScan ScanMatcher::Prepare(const LaserScan& scan, double resolution_meters) const {
+  PreparedScan prepared;
+  const Rigid2 robot_from_laser = RobotFromLaser(scan);
+  const int stride = std::max<int>(1, static_cast<int>(std::ceil(static_cast<double>(scan.beam_count()) / options_.max_beams)));
+  const double before = std::sqrt(2.0) * resolution_meters;
+  for (std::size_t i = 0; i < scan.beam_count(); i += stride) {
+    if (!scan.HasReturn(i) || scan.range_meters[i] > options_.max_usable_range_meters) continue;
+    const double r = scan.range_meters[i], a = scan.BeamAngleRadians(i);
+    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    prepared.endpoints.push_back(robot_from_laser * Eigen::Vector2d(r * dir));
+    prepared.before_endpoints.push_back(robot_from_laser * Eigen::Vector2d(std::max(0.0, r - before) * dir));
+  }
+  return prepared;
+}
+
+MatchResult ScanMatcher::Evaluate(const OccupancyGrid& grid, const PreparedScan& scan, const Rigid2& pose) const {
+  MatchResult result;
+  result.pose = pose;
+  const double score_scale = 1.0 / (2.0 * options_.score_sigma_meters * options_.score_sigma_meters);
+  const double likelihood_scale = 1.0 / (2.0 * options_.likelihood_sigma_meters * options_.likelihood_sigma_meters);
+  const double max_d2 = options_.max_match_distance_meters * options_.max_match_distance_meters;
+  const int k = options_.kernel_cells;
+  for (std::size_t i = 0; i < scan.endpoints.size(); ++i) {
+    const Eigen::Vector2d hit = pose * scan.endpoints[i];
+    const Eigen::Vector2i cell = grid.CellOf(hit);
+    const Eigen::Vector2i free_offset = grid.CellOf(pose * scan.before_endpoints[i]) - cell;
+    double best = max_d2;
+    bool found = false;
+    for (int dy = -k; dy <= k; ++dy) {
+      for (int dx = -k; dx <= k; ++dx) {
+        const Eigen::Vector2i c = cell + Eigen::Vector2i(dx, dy);
+        const OccupancyCell& occupied = grid.Get(c);
+        // Occupied: hit at least once in four visits. The cell before it must not be.
+        if (occupied.hits == 0 || 4 * occupied.hits < occupied.visits) continue;
+        const OccupancyCell& before = grid.Get(c + free_offset);
+        if (before.hits > 0 && 4 * before.hits >= before.visits) continue;
+        const Eigen::Vector2d mean = grid.CellCenter(c) + Eigen::Vector2d(occupied.hit_sum_x, occupied.hit_sum_y) / occupied.hits;
+        const double d2 = (hit - mean).squaredNorm();
+        if (d2 < best) {
+          best = d2;
+          found = true;
+        }
+      }
+    }
+    if (found) {
+      result.score += std::exp(-best * score_scale);
+      ++result.matched_beams;
+    }
+    result.log_likelihood -= best * likelihood_scale;
+  }
+  return result;
+}
+
+MatchResult ScanMatcher::Optimize(const OccupancyGrid& grid, const PreparedScan& scan, const Rigid2& initial) const {
+  MatchResult best = Evaluate(grid, scan, initial);
+  double linear = options_.linear_step_meters, angular = options_.angular_step_radians;
+  int refinement = 0;
+  while (refinement <= options_.refinements) {
+    MatchResult best_move = best;
+    const Rigid2& p = best.pose;
+    const Rigid2 moves[] = {{p.x_meters + linear, p.y_meters, p.theta_radians}, {p.x_meters - linear, p.y_meters, p.theta_radians},
+                            {p.x_meters, p.y_meters + linear, p.theta_radians}, {p.x_meters, p.y_meters - linear, p.theta_radians},
+                            {p.x_meters, p.y_meters, p.theta_radians + angular}, {p.x_meters, p.y_meters, p.theta_radians - angular}};
+    for (const Rigid2& move : moves) {
+      MatchResult candidate = Evaluate(grid, scan, move);
+      if (candidate.score > best_move.score) best_move = candidate;
+    }
+    if (best_move.score > best.score) {
+      best = best_move;
+    } else {
+      linear *= 0.5;
+      angular *= 0.5;
+      ++refinement;
+    }
+  }
+  best.pose.theta_radians = NormalizeAngleRadians(best.pose.theta_radians);
+  return best;
+}
+
+}  // namespace richmap

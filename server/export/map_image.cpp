@@ -1,0 +1,56 @@
+#include "server/export/map_image.h"
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include <png.h>
+
+namespace richmap::server {
+
+Status WritePng(const std::string& path, int width, int height, int channels, const std::uint8_t* pixels) {
+  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
+  if (!file) return Status::Error(path + ": cannot write");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (png == nullptr || info == nullptr) {
+    png_destroy_write_struct(&png, &info);
+    return Status::Error(path + ": libpng init failed");
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return Status::Error(path + ": libpng write failed");
+  }
+  png_init_io(png, file.get());
+  png_set_IHDR(png, info, width, height, 8, channels == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (int row = 0; row < height; ++row) {
+    png_write_row(png, const_cast<png_bytep>(pixels + static_cast<std::size_t>(row) * width * channels));
+  }
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return Status::Ok();
+}
+
+Status WriteOccupancyMap(const GridImage& image, const std::string& prefix) {
+  const auto& g = image.geometry;
+  if (g.width_cells == 0 || g.height_cells == 0) return Status::Error("map is empty: nothing to write");
+  {
+    std::ofstream pgm(prefix + ".pgm", std::ios::binary);
+    if (!pgm) return Status::Error(prefix + ".pgm: cannot write");
+    pgm << "P5\n# richmap occupancy\n" << g.width_cells << " " << g.height_cells << "\n255\n";
+    pgm.write(reinterpret_cast<const char*>(image.pixels.data()), static_cast<std::streamsize>(image.pixels.size()));
+    if (!pgm) return Status::Error(prefix + ".pgm: write failed");
+  }
+  {
+    std::ofstream yaml(prefix + ".yaml");
+    if (!yaml) return Status::Error(prefix + ".yaml: cannot write");
+    const std::string name = prefix.substr(prefix.find_last_of('/') + 1);
+    yaml << "image: " << name << ".pgm\nresolution: " << g.resolution_meters << "\norigin: [" << g.origin_x_meters
+         << ", " << g.origin_y_meters << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  }
+  return WritePng(prefix + ".png", g.width_cells, g.height_cells, 1, image.pixels.data());
+}
+
+}  // namespace richmap::server
