@@ -24,6 +24,8 @@ richmap_test(mapping_tests
     mapping/sensor/sensor_health_test.cpp
     mapping/calibration/camera_model_test.cpp
     mapping/evaluation/trajectory_metrics_test.cpp
+    mapping/grid/occupancy_grid_test.cpp
+    mapping/slam/slam_test.cpp
   LIBS richmap_mapping opencv_calib3d)
 
 richmap_test(drivers_tests

@@ -83,6 +83,11 @@ CorrelativeResult CorrelativeMatcher::Match(const OccupancyGrid& grid, const Pre
     }
   };
 
+  const double inv_lin = res / options_.prior_sigma_meters, inv_ang = 1.0 / options_.prior_sigma_radians;
+  auto prior_weight = [&](int tx, int ty, double dtheta) {
+    const double a = NormalizeAngleRadians(dtheta) * inv_ang;
+    return std::exp(-0.5 * ((tx * tx + ty * ty) * inv_lin * inv_lin + a * a));
+  };
   const int coarse_step = std::max(1, static_cast<int>(std::lround(options_.coarse_linear_step_meters / res)));
   const int window = static_cast<int>(std::ceil(options_.linear_window_meters / res));
   const int stride = std::max<int>(1, static_cast<int>(scan.endpoints.size() / 120));
@@ -94,7 +99,7 @@ CorrelativeResult CorrelativeMatcher::Match(const OccupancyGrid& grid, const Pre
     rotate(theta, stride, &pixels);
     for (int ty = -window; ty <= window; ty += coarse_step) {
       for (int tx = -window; tx <= window; tx += coarse_step) {
-        const double score = Correlate(coarse, pixels, tx, ty);
+        const double score = Correlate(coarse, pixels, tx, ty) * prior_weight(tx, ty, dtheta);
         if (static_cast<int>(best.size()) < options_.candidates || score > best.back().score) {
           // Keep the candidates distinct: a neighbour of a kept one replaces it if better.
           auto near = std::find_if(best.begin(), best.end(), [&](const Candidate& c) {
@@ -123,7 +128,7 @@ CorrelativeResult CorrelativeMatcher::Match(const OccupancyGrid& grid, const Pre
       rotate(theta, 1, &pixels);
       for (int ty = c.ty - coarse_step; ty <= c.ty + coarse_step; ++ty) {
         for (int tx = c.tx - coarse_step; tx <= c.tx + coarse_step; ++tx) {
-          const double score = Correlate(fine, pixels, tx, ty);
+          const double score = Correlate(fine, pixels, tx, ty) * prior_weight(tx, ty, theta - prior.theta_radians);
           if (score > best_score) {
             best_score = score;
             winner = {score, theta, tx, ty};

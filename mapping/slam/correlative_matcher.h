@@ -20,7 +20,11 @@ struct CorrelativeMatcherOptions {
   double coarse_angular_step_radians = DegreesToRadians(1.0);
   double coarse_sigma_meters = 0.25;
   double fine_sigma_meters = 0.08;
-  int candidates = 6;                                // coarse winners refined
+  int candidates = 10;                               // coarse winners refined
+  // A weak Gaussian prior on the motion breaks near-ties (a corridor looks the same a metre on)
+  // in favour of the smaller motion, without overriding a clear match.
+  double prior_sigma_meters = 2.0;
+  double prior_sigma_radians = DegreesToRadians(60.0);
   double field_radius_meters = 16.0;                 // map area around the prior used
   Status Validate() const;
 };

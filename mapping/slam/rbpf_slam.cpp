@@ -76,7 +76,9 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
     OccupancyGrid grid(options_.resolution_meters);
     InsertScan(scan, start, insertion_, &grid);
     auto node = std::make_shared<const TrajectoryNode>(TrajectoryNode{0, scan.stamp_seconds, start, shared_scan, nullptr});
-    for (Particle& p : particles_) p = Particle{start, 0.0, grid, node};
+    const double uniform = -std::log(static_cast<double>(particle_count()));
+    for (Particle& p : particles_) p = Particle{start, uniform, grid, node};
+    statistics_.last_neff = particle_count();
     odometry_at_node_ = odom_from_robot.value_or(Rigid2{});
     node_count_ = 1;
     latest_node_index_ = 0;
@@ -108,16 +110,17 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
   // Normalise in log space, then resample if the particles have degenerated.
   double max_log = -1e300;
   for (const Particle& p : particles_) max_log = std::max(max_log, p.log_weight);
-  double sum = 0.0, sum2 = 0.0;
+  double sum = 0.0;
   for (Particle& p : particles_) {
     p.log_weight -= max_log;
     sum += std::exp(p.log_weight);
   }
+  std::vector<double> weights;
   for (Particle& p : particles_) {
     p.log_weight -= std::log(sum);
-    sum2 += std::exp(2.0 * p.log_weight);
+    weights.push_back(std::exp(p.log_weight));
   }
-  statistics_.last_neff = 1.0 / sum2;
+  statistics_.last_neff = EffectiveSampleSize(weights);
   if (statistics_.last_neff < options_.resample_threshold * particle_count()) Resample();
   ++statistics_.processed;
   latest_node_index_ = node_index;
@@ -131,7 +134,15 @@ void RbpfSlam::ProcessParticle(int i, const PreparedScan& prepared, const Rigid2
   // A random stream per (reading, particle): results do not depend on thread scheduling.
   std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(node_index) * 1000003ull + i);
   const Rigid2 previous = p.pose;
-  const Rigid2 predicted = motion_.Sample(previous, increment, rng);
+  Rigid2 predicted;
+  if (options_.use_odometry) {
+    predicted = motion_.Sample(previous, increment, rng);
+  } else {
+    std::normal_distribution<double> n(0.0, 1.0);
+    predicted = previous * Rigid2{increment.x_meters + options_.scan_prior_sigma_meters * n(rng),
+                                  increment.y_meters + options_.scan_prior_sigma_meters * n(rng),
+                                  increment.theta_radians + options_.scan_prior_sigma_radians * n(rng)};
+  }
   const MatchResult match = matcher_.Optimize(p.grid, prepared, predicted);
   const double gain = options_.likelihood_gain;
   const bool trusted = !prepared.endpoints.empty() &&
@@ -149,7 +160,7 @@ void RbpfSlam::ProcessParticle(int i, const PreparedScan& prepared, const Rigid2
         for (int it = -1; it <= 1; ++it) {
           const Rigid2 x{match.pose.x_meters + ix * dl, match.pose.y_meters + iy * dl, match.pose.theta_radians + it * da};
           const double l = matcher_.Evaluate(p.grid, prepared, x).log_likelihood / gain +
-                           motion_.LogLikelihood(previous, increment, x);
+                           (options_.use_odometry ? motion_.LogLikelihood(previous, increment, x) : 0.0);
           samples.emplace_back(Eigen::Vector3d(x.x_meters, x.y_meters, x.theta_radians), l);
           max_l = std::max(max_l, l);
         }
@@ -178,22 +189,39 @@ void RbpfSlam::ProcessParticle(int i, const PreparedScan& prepared, const Rigid2
   p.node = std::make_shared<const TrajectoryNode>(TrajectoryNode{node_index, scan->stamp_seconds, pose, scan, p.node});
 }
 
-void RbpfSlam::Resample() {
-  // Low-variance (systematic) resampling: one random offset, N evenly spaced pointers.
-  const int n = particle_count();
-  std::vector<double> cumulative(n);
+double EffectiveSampleSize(const std::vector<double>& w) {
+  double sum2 = 0.0;
+  for (double v : w) sum2 += v * v;
+  return sum2 > 0.0 ? 1.0 / sum2 : 0.0;
+}
+
+std::vector<int> LowVarianceResample(const std::vector<double>& weights, double offset_fraction) {
+  const int n = static_cast<int>(weights.size());
   double total = 0.0;
-  for (int i = 0; i < n; ++i) cumulative[i] = (total += std::exp(particles_[i].log_weight));
-  std::uniform_real_distribution<double> u(0.0, total / n);
-  double pointer = u(resample_rng_);
-  std::vector<Particle> next;
-  next.reserve(n);
+  for (double w : weights) total += w;
+  std::vector<int> chosen;
+  chosen.reserve(n);
+  const double step = total / n;
+  double pointer = offset_fraction * step, cumulative = weights.empty() ? 0.0 : weights[0];
   int i = 0;
   for (int k = 0; k < n; ++k) {
-    while (i < n - 1 && cumulative[i] < pointer) ++i;
+    while (i < n - 1 && cumulative < pointer) cumulative += weights[++i];
+    chosen.push_back(i);
+    pointer += step;
+  }
+  return chosen;
+}
+
+void RbpfSlam::Resample() {
+  const int n = particle_count();
+  std::vector<double> weights(n);
+  for (int i = 0; i < n; ++i) weights[i] = std::exp(particles_[i].log_weight);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Particle> next;
+  next.reserve(n);
+  for (int i : LowVarianceResample(weights, u(resample_rng_))) {
     next.push_back(particles_[i]);  // copies tile pointers only
     next.back().log_weight = -std::log(static_cast<double>(n));
-    pointer += total / n;
   }
   particles_ = std::move(next);
   ++statistics_.resamples;

@@ -32,6 +32,12 @@ namespace richmap {
 using ParallelFor = std::function<void(int count, const std::function<void(int)>& body)>;
 void SequentialFor(int count, const std::function<void(int)>& body);
 
+// Effective sample size 1 / sum(w^2) of normalised weights.
+double EffectiveSampleSize(const std::vector<double>& normalized_weights);
+// Low-variance (systematic) resampling: one offset u in [0, 1/N), then N pointers 1/N
+// apart through the cumulative weights; returns the index chosen for each new particle.
+std::vector<int> LowVarianceResample(const std::vector<double>& weights, double offset_fraction);
+
 struct SlamOptions {
   int particles = 30;
   double resolution_meters = 0.05;
@@ -44,6 +50,10 @@ struct SlamOptions {
   double proposal_angular_offset_radians = 0.005;
   double min_matched_fraction = 0.25;   // below: the match is not trusted, keep the prior sample
   bool use_odometry = true;
+  // Without odometry the correlative match is already good to a few centimetres, so the
+  // particles spread by this much around it instead of by the odometry noise model.
+  double scan_prior_sigma_meters = 0.02;
+  double scan_prior_sigma_radians = DegreesToRadians(0.5);
   std::uint64_t seed = 1;
   MotionModelOptions motion;
   ScanMatcherOptions matcher;

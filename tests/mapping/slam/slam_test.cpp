@@ -1,0 +1,150 @@
+#include "mapping/slam/rbpf_slam.h"
+
+#include <cmath>
+#include <limits>
+
+#include <catch2/catch.hpp>
+
+namespace richmap {
+namespace {
+
+TEST_CASE("MotionModel samples have the increment as mean and the configured spread", "[mapping][slam]") {
+  const MotionModel model(MotionModelOptions{});
+  const Rigid2 increment{0.5, 0.0, 0.2};
+  const Eigen::Vector3d sigma = model.Sigmas(increment);
+  CHECK(sigma.x() == Approx(0.1 * 0.5 + 0.1 * 0.2 + 1e-4));
+  CHECK(sigma.z() == Approx(0.2 * 0.2 + 0.2 * 0.5 + 1e-4));
+  std::mt19937_64 rng(3);
+  const int n = 20000;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum2 = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Rigid2 d = model.Sample(Rigid2{}, increment, rng);
+    const Eigen::Vector3d v(d.x_meters, d.y_meters, d.theta_radians);
+    sum += v;
+    sum2 += v.cwiseProduct(v);
+  }
+  const Eigen::Vector3d mean = sum / n;
+  const Eigen::Vector3d sd = (sum2 / n - mean.cwiseProduct(mean)).cwiseSqrt();
+  CHECK(mean.z() == Approx(0.2).margin(0.003));
+  CHECK(sd.z() == Approx(sigma.z()).epsilon(0.03));
+  CHECK(std::hypot(mean.x(), mean.y()) == Approx(0.5).margin(0.01));
+  CHECK(model.LogLikelihood(Rigid2{}, increment, Rigid2{} * increment) == Approx(0.0));
+  CHECK(model.LogLikelihood(Rigid2{}, increment, Rigid2{0.6, 0.0, 0.2}) < -0.5);
+}
+
+// A room scanned from its centre: 360 beams, walls 4 m away in a 8 x 6 m box with a pillar.
+LaserScan RoomScan(const Rigid2& pose) {
+  LaserScan scan;
+  scan.angle_min_radians = -M_PI;
+  scan.angle_increment_radians = 2 * M_PI / 360;
+  scan.max_range_meters = 30.0;
+  scan.range_meters.resize(360);
+  const Eigen::Vector2d pillar(1.5, 1.0);
+  for (int i = 0; i < 360; ++i) {
+    const double a = pose.theta_radians + scan.BeamAngleRadians(i);
+    const Eigen::Vector2d d(std::cos(a), std::sin(a)), o = pose.translation();
+    double best = 1e9;
+    // Walls at x = +-4, y = +-3.
+    for (double wx : {-4.0, 4.0}) if (std::abs(d.x()) > 1e-9) { const double t = (wx - o.x()) / d.x(); if (t > 0) best = std::min(best, t); }
+    for (double wy : {-3.0, 3.0}) if (std::abs(d.y()) > 1e-9) { const double t = (wy - o.y()) / d.y(); if (t > 0) best = std::min(best, t); }
+    const Eigen::Vector2d oc = o - pillar;
+    const double b = oc.dot(d), c = oc.squaredNorm() - 0.3 * 0.3, disc = b * b - c;
+    if (disc > 0 && -b - std::sqrt(disc) > 0) best = std::min(best, -b - std::sqrt(disc));
+    scan.range_meters[i] = static_cast<float>(best);
+  }
+  return scan;
+}
+
+TEST_CASE("ScanMatcher converges to the true pose from a perturbed one", "[mapping][slam]") {
+  OccupancyGrid grid(0.05);
+  for (int k = 0; k < 3; ++k) InsertScan(RoomScan(Rigid2{}), Rigid2{}, {}, &grid);
+  const ScanMatcher matcher{ScanMatcherOptions{}};
+  const Rigid2 truth{0.3, -0.2, 0.1};
+  const PreparedScan scan = matcher.Prepare(RoomScan(truth), 0.05);
+  for (const Rigid2 start : {Rigid2{0.4, -0.1, 0.15}, Rigid2{0.2, -0.3, 0.05}, Rigid2{0.35, -0.15, 0.06}}) {
+    const MatchResult m = matcher.Optimize(grid, scan, start);
+    CHECK(m.pose.x_meters == Approx(truth.x_meters).margin(0.02));
+    CHECK(m.pose.y_meters == Approx(truth.y_meters).margin(0.02));
+    CHECK(m.pose.theta_radians == Approx(truth.theta_radians).margin(DegreesToRadians(0.5)));
+    CHECK(m.matched_beams > 300);
+  }
+}
+
+TEST_CASE("CorrelativeMatcher finds a motion of 1 m and 35 degrees with no prior", "[mapping][slam]") {
+  OccupancyGrid grid(0.05);
+  InsertScan(RoomScan(Rigid2{}), Rigid2{}, {}, &grid);
+  const ScanMatcher matcher{ScanMatcherOptions{}};
+  const CorrelativeMatcher correlative{CorrelativeMatcherOptions{}};
+  const Rigid2 truth{0.8, -0.6, DegreesToRadians(35.0)};
+  const CorrelativeResult r = correlative.Match(grid, matcher.Prepare(RoomScan(truth), 0.05), Rigid2{});
+  CHECK(r.pose.x_meters == Approx(truth.x_meters).margin(0.06));
+  CHECK(r.pose.y_meters == Approx(truth.y_meters).margin(0.06));
+  CHECK(r.pose.theta_radians == Approx(truth.theta_radians).margin(DegreesToRadians(0.6)));
+}
+
+TEST_CASE("Resampling keeps weights normalised and draws in proportion to them", "[mapping][slam]") {
+  CHECK(EffectiveSampleSize({0.25, 0.25, 0.25, 0.25}) == Approx(4.0));
+  CHECK(EffectiveSampleSize({1.0, 0.0, 0.0, 0.0}) == Approx(1.0));
+  const std::vector<int> chosen = LowVarianceResample({0.5, 0.0, 0.25, 0.25}, 0.5);
+  CHECK(chosen == std::vector<int>{0, 0, 2, 3});
+  const std::vector<int> uniform = LowVarianceResample({0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1}, 0.3);
+  CHECK(uniform == std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9});
+}
+
+TEST_CASE("RbpfSlam resamples only when Neff falls under N/2, and weights stay normalised", "[mapping][slam]") {
+  SlamOptions options;
+  options.particles = 12;
+  options.use_odometry = true;
+  REQUIRE(options.Validate().ok());
+  RbpfSlam slam(options);
+  for (int k = 0; k < 12; ++k) {
+    const Rigid2 truth{0.25 * k, 0.1 * k, 0.02 * k};  // 0.27 m a step: every reading is processed
+    REQUIRE(slam.AddScan(RoomScan(truth), truth).ok());
+    double sum = 0.0;
+    for (int i = 0; i < slam.particle_count(); ++i) sum += std::exp(slam.particle(i).log_weight);
+    CHECK(sum == Approx(1.0).epsilon(1e-9));
+    if (k > 0) {
+      // Either Neff stayed high, or it fell low and a resampling followed.
+      CHECK((slam.statistics().last_neff >= 0.5 * options.particles || slam.statistics().resamples > 0));
+    }
+  }
+  const Rigid2 final_pose = slam.particle(slam.best_particle()).pose;
+  CHECK(slam.statistics().processed == 12);
+  CHECK(final_pose.x_meters == Approx(2.75).margin(0.05));
+  CHECK(final_pose.y_meters == Approx(1.1).margin(0.05));
+}
+
+TEST_CASE("RbpfSlam rejects malformed scans without touching the map", "[mapping][slam]") {
+  SlamOptions options;
+  options.particles = 4;
+  RbpfSlam slam(options);
+  REQUIRE(slam.AddScan(RoomScan(Rigid2{}), Rigid2{}).ok());
+  const void* tile = slam.particle(0).grid.TileIdentity(0, 0);
+  const std::size_t tiles = slam.particle(0).grid.allocated_tiles();
+  LaserScan bad = RoomScan(Rigid2{0.5, 0, 0});
+  for (float value : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), -1.0f}) {
+    bad.range_meters[7] = value;
+    CHECK_FALSE(slam.AddScan(bad, Rigid2{0.5, 0, 0}).ok());
+  }
+  bad.range_meters.clear();
+  CHECK_FALSE(slam.AddScan(bad, Rigid2{0.5, 0, 0}).ok());
+  CHECK_FALSE(slam.AddScan(RoomScan(Rigid2{}), std::nullopt).ok());  // odometry mode needs odometry
+  CHECK(slam.statistics().rejected == 5);
+  CHECK(slam.statistics().processed == 1);
+  CHECK(slam.particle(0).grid.TileIdentity(0, 0) == tile);
+  CHECK(slam.particle(0).grid.allocated_tiles() == tiles);
+}
+
+TEST_CASE("A reading is processed only after 0.25 m or 10 degrees of motion", "[mapping][slam]") {
+  SlamOptions options;
+  options.particles = 2;
+  RbpfSlam slam(options);
+  REQUIRE(*slam.AddScan(RoomScan(Rigid2{}), Rigid2{}));
+  CHECK_FALSE(*slam.AddScan(RoomScan(Rigid2{0.1, 0, 0}), Rigid2{0.1, 0, 0}));
+  CHECK_FALSE(*slam.AddScan(RoomScan(Rigid2{0, 0, 0.1}), Rigid2{0, 0, 0.1}));
+  CHECK(*slam.AddScan(RoomScan(Rigid2{0.3, 0, 0}), Rigid2{0.3, 0, 0}));
+  CHECK(*slam.AddScan(RoomScan(Rigid2{0.3, 0, 0.5}), Rigid2{0.3, 0, 0.5}));
+}
+
+}  // namespace
+}  // namespace richmap
