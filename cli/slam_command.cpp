@@ -90,7 +90,8 @@ int RunSlam(const std::vector<std::string>& args) {
     if (const auto* odom = std::get_if<Odometry>(&m)) {
       if (!options.use_odometry) continue;
       odometry = odom->odom_from_robot;
-      if (slam.statistics().processed > 0) {
+      // One pose per stamp: an ODOM line at a scan's stamp adds nothing to the scan's pose.
+      if (slam.statistics().processed > 0 && (pending.empty() || pending.back().stamp_seconds != stamp)) {
         pending.push_back({stamp, slam.last_processed_node_index(),
                            slam.odometry_at_last_processed_node().inverse() * odom->odom_from_robot});
       }
@@ -105,6 +106,8 @@ int RunSlam(const std::vector<std::string>& args) {
       std::cerr << "slam: " << flags.GetString("log") << ": scan " << scans_seen << ": " << processed.status().message() << "\n";
       continue;
     }
+    // The scan's own estimate supersedes an odometry-propagated pose at the same stamp.
+    if (!pending.empty() && pending.back().stamp_seconds == stamp) pending.pop_back();
     pending.push_back({stamp, slam.latest_node_index(), slam.latest_node_from_robot()});
     if (progress && (scans_seen % 10 == 0 || scans_seen == scans_total)) {
       const int width = 40, done = static_cast<int>(width * scans_seen / std::max<std::size_t>(1, scans_total));

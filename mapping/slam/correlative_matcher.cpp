@@ -14,30 +14,29 @@ Status CorrelativeMatcherOptions::Validate() const {
   if (!(angular_window_radians > 0.0 && angular_window_radians <= M_PI)) {
     return Status::Error("slam.correlative.angular_window_radians: must be in (0, pi]");
   }
-  if (!(coarse_linear_step_meters > 0.0) || !(coarse_angular_step_radians > 0.0)) {
-    return Status::Error("slam.correlative: steps must be > 0");
-  }
-  if (candidates < 1 || candidates > 100) return Status::Error("slam.correlative.candidates: must be 1..100");
+  if (!(sigma_meters > 0.0 && sigma_meters < 1.0)) return Status::Error("slam.correlative.sigma_meters: must be in (0, 1)");
   if (!(field_radius_meters >= 2.0 && field_radius_meters <= 100.0)) {
     return Status::Error("slam.correlative.field_radius_meters: must be in [2, 100]");
   }
+  if (pyramid_depth < 0 || pyramid_depth > 8) return Status::Error("slam.correlative.pyramid_depth: must be 0..8");
   return Status::Ok();
 }
 
 namespace {
 
 struct Candidate {
-  double score;
-  double theta;
-  int tx, ty;  // pixel offsets
+  int angle;   // index into the angle list
+  int tx, ty;  // lowest translation of the block, in cells
+  int depth;   // block of 2^depth x 2^depth translations
+  double bound;
 };
 
-// Sum of the field at the points rotated by theta and shifted by (tx, ty) pixels.
-double Correlate(const cv::Mat& field, const std::vector<Eigen::Vector2i>& pixels, int tx, int ty) {
+// Sum over points of level(p + t), points outside the field scoring 0.
+double Sum(const cv::Mat& level, const std::vector<Eigen::Vector2i>& points, int tx, int ty) {
   double sum = 0.0;
-  for (const auto& p : pixels) {
+  for (const auto& p : points) {
     const int x = p.x() + tx, y = p.y() + ty;
-    if (x >= 0 && y >= 0 && x < field.cols && y < field.rows) sum += field.at<float>(y, x);
+    if (x >= 0 && y >= 0 && x < level.cols && y < level.rows) sum += level.at<float>(y, x);
   }
   return sum;
 }
@@ -49,97 +48,118 @@ CorrelativeResult CorrelativeMatcher::Match(const OccupancyGrid& grid, const Pre
   CorrelativeResult result{prior, 0.0};
   if (scan.endpoints.empty()) return result;
   const double res = grid.resolution_meters();
-  const Eigen::Vector2i center = grid.CellOf(prior.translation());
-  const int radius = static_cast<int>(std::ceil(options_.field_radius_meters / res));
+  const int window = static_cast<int>(std::ceil(options_.linear_window_meters / res));
+  const int radius = static_cast<int>(std::ceil(options_.field_radius_meters / res)) + window;
   const int size = 2 * radius + 1;
-  const Eigen::Vector2i origin = center - Eigen::Vector2i(radius, radius);  // cell of pixel (0, 0)
+  const Eigen::Vector2i center = grid.CellOf(prior.translation());
+  const Eigen::Vector2i origin = center - Eigen::Vector2i(radius, radius);  // cell of field pixel (0, 0)
 
-  // Occupied cells -> distance (in cells) to the nearest one -> Gaussian likelihood fields.
-  cv::Mat free_mask(size, size, CV_8U, cv::Scalar(255));
+  // Occupied cells -> distance to the nearest -> Gaussian likelihood field.
+  cv::Mat not_occupied(size, size, CV_8U, cv::Scalar(255));
+  cv::Mat seen_free(size, size, CV_8U, cv::Scalar(0));
   for (int y = 0; y < size; ++y) {
-    auto* row = free_mask.ptr<std::uint8_t>(y);
+    auto* occupied_row = not_occupied.ptr<std::uint8_t>(y);
+    auto* free_row = seen_free.ptr<std::uint8_t>(y);
     for (int x = 0; x < size; ++x) {
       const OccupancyCell& c = grid.Get(origin + Eigen::Vector2i(x, y));
-      if (c.hits > 0 && 4 * c.hits >= c.visits) row[x] = 0;
+      if (c.hits > 0 && 4 * c.hits >= c.visits) {
+        occupied_row[x] = 0;
+      } else if (c.visits > 0) {
+        free_row[x] = 1;
+      }
     }
   }
   cv::Mat distance;
-  cv::distanceTransform(free_mask, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  cv::Mat d2 = distance.mul(distance) * (res * res);
-  cv::Mat coarse, fine;
-  cv::exp(d2 * (-1.0 / (2.0 * options_.coarse_sigma_meters * options_.coarse_sigma_meters)), coarse);
-  cv::exp(d2 * (-1.0 / (2.0 * options_.fine_sigma_meters * options_.fine_sigma_meters)), fine);
+  cv::distanceTransform(not_occupied, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::Mat field;
+  cv::exp(distance.mul(distance) * (-(res * res) / (2.0 * options_.sigma_meters * options_.sigma_meters)), field);
+  for (int y = 0; y < size; ++y) {
+    auto* f = field.ptr<float>(y);
+    const auto* free_row = seen_free.ptr<std::uint8_t>(y);
+    for (int x = 0; x < size; ++x) {
+      if (free_row[x]) f[x] -= static_cast<float>(options_.free_space_penalty) * (1.0f - f[x]);
+    }
+  }
 
-  // Points as pixels of the field for a given rotation; the prior's translation is the
-  // field's centre, so translations are plain pixel offsets.
+  // Pyramid: level d holds, at (x, y), the max of the field over [x, x + 2^d) x [y, y + 2^d).
+  const int depth = options_.pyramid_depth;
+  std::vector<cv::Mat> levels{field};
+  for (int d = 1; d <= depth; ++d) {
+    const int half = 1 << (d - 1);
+    const cv::Mat& previous = levels.back();
+    cv::Mat next = previous.clone();
+    for (int y = 0; y < size; ++y) {
+      for (int x = 0; x < size; ++x) {
+        float m = previous.at<float>(y, x);
+        if (x + half < size) m = std::max(m, previous.at<float>(y, x + half));
+        if (y + half < size) m = std::max(m, previous.at<float>(y + half, x));
+        if (x + half < size && y + half < size) m = std::max(m, previous.at<float>(y + half, x + half));
+        next.at<float>(y, x) = m;
+      }
+    }
+    levels.push_back(next);
+  }
+
+  // Angular step: the farthest point moves by about one cell (Hess et al. 2016, eq. 7).
+  double max_range = 0.0;
+  for (const auto& p : scan.endpoints) max_range = std::max(max_range, p.norm());
+  max_range = std::min(max_range, options_.field_radius_meters);
+  const double angular_step = std::acos(1.0 - res * res / (2.0 * std::max(max_range, 1.0) * std::max(max_range, 1.0)));
+  const int angle_steps = static_cast<int>(std::ceil(options_.angular_window_radians / angular_step));
+
+  // Points per angle as field pixels; zero translation puts the robot at the prior.
   const Eigen::Vector2d prior_in_pixels = prior.translation() / res - origin.cast<double>() - Eigen::Vector2d(0.5, 0.5);
-  auto rotate = [&](double theta, int stride, std::vector<Eigen::Vector2i>* out) {
-    out->clear();
-    const double c = std::cos(theta), s = std::sin(theta);
-    for (std::size_t i = 0; i < scan.endpoints.size(); i += stride) {
-      const Eigen::Vector2d& p = scan.endpoints[i];
+  std::vector<std::vector<Eigen::Vector2i>> rotated(2 * angle_steps + 1);
+  std::vector<double> angles(rotated.size());
+  for (int a = 0; a < static_cast<int>(rotated.size()); ++a) {
+    angles[a] = prior.theta_radians + (a - angle_steps) * angular_step;
+    const double c = std::cos(angles[a]), s = std::sin(angles[a]);
+    for (const auto& p : scan.endpoints) {
+      if (p.norm() > options_.field_radius_meters) continue;
       const Eigen::Vector2d q = Eigen::Vector2d(c * p.x() - s * p.y(), s * p.x() + c * p.y()) / res + prior_in_pixels;
-      out->emplace_back(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
-    }
-  };
-
-  const double inv_lin = res / options_.prior_sigma_meters, inv_ang = 1.0 / options_.prior_sigma_radians;
-  auto prior_weight = [&](int tx, int ty, double dtheta) {
-    const double a = NormalizeAngleRadians(dtheta) * inv_ang;
-    return std::exp(-0.5 * ((tx * tx + ty * ty) * inv_lin * inv_lin + a * a));
-  };
-  const int coarse_step = std::max(1, static_cast<int>(std::lround(options_.coarse_linear_step_meters / res)));
-  const int window = static_cast<int>(std::ceil(options_.linear_window_meters / res));
-  const int stride = std::max<int>(1, static_cast<int>(scan.endpoints.size() / 120));
-  std::vector<Candidate> best;
-  std::vector<Eigen::Vector2i> pixels;
-  for (double dtheta = -options_.angular_window_radians; dtheta <= options_.angular_window_radians + 1e-9;
-       dtheta += options_.coarse_angular_step_radians) {
-    const double theta = prior.theta_radians + dtheta;
-    rotate(theta, stride, &pixels);
-    for (int ty = -window; ty <= window; ty += coarse_step) {
-      for (int tx = -window; tx <= window; tx += coarse_step) {
-        const double score = Correlate(coarse, pixels, tx, ty) * prior_weight(tx, ty, dtheta);
-        if (static_cast<int>(best.size()) < options_.candidates || score > best.back().score) {
-          // Keep the candidates distinct: a neighbour of a kept one replaces it if better.
-          auto near = std::find_if(best.begin(), best.end(), [&](const Candidate& c) {
-            return std::abs(c.tx - tx) <= 2 * coarse_step && std::abs(c.ty - ty) <= 2 * coarse_step &&
-                   std::abs(c.theta - theta) <= 2.5 * options_.coarse_angular_step_radians;
-          });
-          if (near != best.end()) {
-            if (score > near->score) *near = {score, theta, tx, ty};
-          } else {
-            if (static_cast<int>(best.size()) == options_.candidates) best.pop_back();
-            best.push_back({score, theta, tx, ty});
-          }
-          std::sort(best.begin(), best.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
-        }
-      }
+      rotated[a].emplace_back(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
     }
   }
 
-  // Fine pass: a quarter degree and one cell around each candidate, all points.
+  // Best-first branch and bound.
+  const int block = 1 << depth;
+  std::vector<Candidate> stack;
+  for (int a = 0; a < static_cast<int>(rotated.size()); ++a) {
+    for (int ty = -window; ty <= window; ty += block) {
+      for (int tx = -window; tx <= window; tx += block) {
+        stack.push_back({a, tx, ty, depth, Sum(levels[depth], rotated[a], tx, ty)});
+      }
+    }
+  }
+  std::sort(stack.begin(), stack.end(), [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; });
   double best_score = -1.0;
-  Candidate winner{0, prior.theta_radians, 0, 0};
-  const double fine_angle = options_.coarse_angular_step_radians / 4.0;
-  for (const Candidate& c : best) {
-    for (int k = -4; k <= 4; ++k) {
-      const double theta = c.theta + k * fine_angle;
-      rotate(theta, 1, &pixels);
-      for (int ty = c.ty - coarse_step; ty <= c.ty + coarse_step; ++ty) {
-        for (int tx = c.tx - coarse_step; tx <= c.tx + coarse_step; ++tx) {
-          const double score = Correlate(fine, pixels, tx, ty) * prior_weight(tx, ty, theta - prior.theta_radians);
-          if (score > best_score) {
-            best_score = score;
-            winner = {score, theta, tx, ty};
-          }
-        }
+  Candidate best{angle_steps, 0, 0, 0, 0.0};
+  while (!stack.empty()) {
+    const Candidate c = stack.back();
+    stack.pop_back();
+    if (c.bound <= best_score) continue;  // the stack's top is its best: nothing left can win
+    if (c.depth == 0) {
+      // Among equal scores, prefer the smaller motion.
+      best_score = c.bound;
+      best = c;
+      continue;
+    }
+    const int half = 1 << (c.depth - 1);
+    std::vector<Candidate> children;
+    for (int dy : {0, half}) {
+      for (int dx : {0, half}) {
+        const int tx = c.tx + dx, ty = c.ty + dy;
+        if (tx > window || ty > window) continue;
+        children.push_back({c.angle, tx, ty, c.depth - 1, Sum(levels[c.depth - 1], rotated[c.angle], tx, ty)});
       }
     }
+    std::sort(children.begin(), children.end(), [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; });
+    for (const Candidate& child : children) {
+      if (child.bound > best_score) stack.push_back(child);
+    }
   }
-  result.pose = Rigid2{prior.x_meters + winner.tx * res, prior.y_meters + winner.ty * res,
-                       NormalizeAngleRadians(winner.theta)};
-  result.score = best_score / scan.endpoints.size();
+  result.pose = Rigid2{prior.x_meters + best.tx * res, prior.y_meters + best.ty * res, NormalizeAngleRadians(angles[best.angle])};
+  result.score = best_score / std::max<std::size_t>(1, rotated[best.angle].size());
   return result;
 }
 
