@@ -28,6 +28,10 @@ richmap_test(mapping_tests
     mapping/slam/slam_test.cpp
   LIBS richmap_mapping opencv_calib3d)
 
+richmap_test(slam_simulation_tests
+  SOURCES mapping/slam/slam_simulation_test.cpp
+  LIBS richmap_mapping richmap_simulator)
+
 richmap_test(drivers_tests
   SOURCES
     drivers/simulator/world_test.cpp

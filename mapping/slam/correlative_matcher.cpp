@@ -43,25 +43,24 @@ double Sum(const cv::Mat& level, const std::vector<Eigen::Vector2i>& points, int
 
 }  // namespace
 
-CorrelativeResult CorrelativeMatcher::Match(const OccupancyGrid& grid, const PreparedScan& scan,
-                                            const Rigid2& prior) const {
-  CorrelativeResult result{prior, 0.0};
-  if (scan.endpoints.empty()) return result;
+CorrelativeField CorrelativeMatcher::BuildField(const OccupancyGrid& grid, const Eigen::Vector2d& center_meters) const {
+  CorrelativeField field;
   const double res = grid.resolution_meters();
+  field.resolution_meters = res;
+  field.center_meters = center_meters;
   const int window = static_cast<int>(std::ceil(options_.linear_window_meters / res));
   const int radius = static_cast<int>(std::ceil(options_.field_radius_meters / res)) + window;
   const int size = 2 * radius + 1;
-  const Eigen::Vector2i center = grid.CellOf(prior.translation());
-  const Eigen::Vector2i origin = center - Eigen::Vector2i(radius, radius);  // cell of field pixel (0, 0)
+  field.origin = grid.CellOf(center_meters) - Eigen::Vector2i(radius, radius);
 
-  // Occupied cells -> distance to the nearest -> Gaussian likelihood field.
+  // Occupied cells -> distance to the nearest -> Gaussian likelihood; seen-free space costs.
   cv::Mat not_occupied(size, size, CV_8U, cv::Scalar(255));
   cv::Mat seen_free(size, size, CV_8U, cv::Scalar(0));
   for (int y = 0; y < size; ++y) {
     auto* occupied_row = not_occupied.ptr<std::uint8_t>(y);
     auto* free_row = seen_free.ptr<std::uint8_t>(y);
     for (int x = 0; x < size; ++x) {
-      const OccupancyCell& c = grid.Get(origin + Eigen::Vector2i(x, y));
+      const OccupancyCell& c = grid.Get(field.origin + Eigen::Vector2i(x, y));
       if (c.hits > 0 && 4 * c.hits >= c.visits) {
         occupied_row[x] = 0;
       } else if (c.visits > 0) {
@@ -71,22 +70,19 @@ CorrelativeResult CorrelativeMatcher::Match(const OccupancyGrid& grid, const Pre
   }
   cv::Mat distance;
   cv::distanceTransform(not_occupied, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  cv::Mat field;
-  cv::exp(distance.mul(distance) * (-(res * res) / (2.0 * options_.sigma_meters * options_.sigma_meters)), field);
+  cv::Mat likelihood;
+  cv::exp(distance.mul(distance) * (-(res * res) / (2.0 * options_.sigma_meters * options_.sigma_meters)), likelihood);
   for (int y = 0; y < size; ++y) {
-    auto* f = field.ptr<float>(y);
+    auto* f = likelihood.ptr<float>(y);
     const auto* free_row = seen_free.ptr<std::uint8_t>(y);
     for (int x = 0; x < size; ++x) {
       if (free_row[x]) f[x] -= static_cast<float>(options_.free_space_penalty) * (1.0f - f[x]);
     }
   }
-
-  // Pyramid: level d holds, at (x, y), the max of the field over [x, x + 2^d) x [y, y + 2^d).
-  const int depth = options_.pyramid_depth;
-  std::vector<cv::Mat> levels{field};
-  for (int d = 1; d <= depth; ++d) {
+  field.levels.push_back(likelihood);
+  for (int d = 1; d <= options_.pyramid_depth; ++d) {
     const int half = 1 << (d - 1);
-    const cv::Mat& previous = levels.back();
+    const cv::Mat& previous = field.levels.back();
     cv::Mat next = previous.clone();
     for (int y = 0; y < size; ++y) {
       for (int x = 0; x < size; ++x) {
@@ -97,15 +93,27 @@ CorrelativeResult CorrelativeMatcher::Match(const OccupancyGrid& grid, const Pre
         next.at<float>(y, x) = m;
       }
     }
-    levels.push_back(next);
+    field.levels.push_back(next);
   }
+  return field;
+}
+
+CorrelativeResult CorrelativeMatcher::Match(const CorrelativeField& field, const PreparedScan& scan, const Rigid2& prior,
+                                            double linear_window_meters, double angular_window_radians) const {
+  CorrelativeResult result{prior, 0.0};
+  if (scan.endpoints.empty() || field.empty()) return result;
+  const double res = field.resolution_meters;
+  const int window = static_cast<int>(std::ceil(linear_window_meters / res));
+  const Eigen::Vector2i origin = field.origin;
+  const auto& levels = field.levels;
+  const int depth = static_cast<int>(levels.size()) - 1;
 
   // Angular step: the farthest point moves by about one cell (Hess et al. 2016, eq. 7).
   double max_range = 0.0;
   for (const auto& p : scan.endpoints) max_range = std::max(max_range, p.norm());
   max_range = std::min(max_range, options_.field_radius_meters);
   const double angular_step = std::acos(1.0 - res * res / (2.0 * std::max(max_range, 1.0) * std::max(max_range, 1.0)));
-  const int angle_steps = static_cast<int>(std::ceil(options_.angular_window_radians / angular_step));
+  const int angle_steps = static_cast<int>(std::ceil(angular_window_radians / angular_step));
 
   // Points per angle as field pixels; zero translation puts the robot at the prior.
   const Eigen::Vector2d prior_in_pixels = prior.translation() / res - origin.cast<double>() - Eigen::Vector2d(0.5, 0.5);

@@ -8,6 +8,10 @@
 // odometry on a robot that has none, so it finds the motion from scratch: the default
 // window covers 1 m and 35 degrees between consecutive scans with margin.
 
+#include <vector>
+
+#include <opencv2/core.hpp>
+
 #include "mapping/common/rigid2.h"
 #include "mapping/common/status.h"
 #include "mapping/grid/occupancy_grid.h"
@@ -32,10 +36,30 @@ struct CorrelativeResult {
   double score = 0.0;  // mean likelihood over the scan's points, 0..1
 };
 
+// The likelihood field and its max-pooled pyramid around one place of one grid; valid
+// until the grid changes, so one field serves every scan until a reading is inserted.
+struct CorrelativeField {
+  Eigen::Vector2i origin = Eigen::Vector2i::Zero();  // grid cell of field pixel (0, 0)
+  Eigen::Vector2d center_meters = Eigen::Vector2d::Zero();
+  double resolution_meters = 0.05;
+  std::vector<cv::Mat> levels;  // levels[d](y, x) = max of the field over a 2^d block
+  bool empty() const { return levels.empty(); }
+};
+
 class CorrelativeMatcher {
  public:
   explicit CorrelativeMatcher(const CorrelativeMatcherOptions& options) : options_(options) {}
-  CorrelativeResult Match(const OccupancyGrid& grid, const PreparedScan& scan, const Rigid2& prior) const;
+  const CorrelativeMatcherOptions& options() const { return options_; }
+
+  CorrelativeField BuildField(const OccupancyGrid& grid, const Eigen::Vector2d& center_meters) const;
+  CorrelativeResult Match(const CorrelativeField& field, const PreparedScan& scan, const Rigid2& prior,
+                          double linear_window_meters, double angular_window_radians) const;
+
+  // Builds the field around `prior` and searches the full window.
+  CorrelativeResult Match(const OccupancyGrid& grid, const PreparedScan& scan, const Rigid2& prior) const {
+    return Match(BuildField(grid, prior.translation()), scan, prior, options_.linear_window_meters,
+                 options_.angular_window_radians);
+  }
 
  private:
   CorrelativeMatcherOptions options_;

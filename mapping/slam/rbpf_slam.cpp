@@ -67,6 +67,8 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
     return Status::Error("slam: scan at t=" + std::to_string(scan.stamp_seconds) + " has no odometry pose (use --no-odometry)");
   }
   ++statistics_.scans;
+  const double seconds_since_last_scan = std::clamp(scan.stamp_seconds - last_scan_stamp_seconds_, 0.0, 1e3);
+  last_scan_stamp_seconds_ = scan.stamp_seconds;
   const PreparedScan prepared = matcher_.Prepare(scan, options_.resolution_meters);
   auto shared_scan = std::make_shared<const LaserScan>(scan);
 
@@ -93,7 +95,20 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
   if (options_.use_odometry) {
     increment = odometry_at_node_.inverse() * *odom_from_robot;
   } else {
-    const CorrelativeResult match = correlative_.Match(best.grid, prepared, best.pose);
+    // Search around the latest estimate (the last scan's, processed or not).
+    const Rigid2 latest = best.pose * latest_node_from_robot_;
+    const double dt = seconds_since_last_scan;
+    const double linear = std::min(options_.correlative.linear_window_meters, 0.1 + options_.max_speed_meters_per_second * dt);
+    const double angular = std::min(options_.correlative.angular_window_radians,
+                                    DegreesToRadians(2.0) + options_.max_turn_radians_per_second * dt);
+    const int best_index = best_particle();
+    if (field_.empty() || field_particle_ != best_index || field_node_count_ != node_count_ ||
+        (field_.center_meters - latest.translation()).norm() > 0.25 * options_.correlative.field_radius_meters) {
+      field_ = correlative_.BuildField(best.grid, latest.translation());
+      field_particle_ = best_index;
+      field_node_count_ = node_count_;
+    }
+    const CorrelativeResult match = correlative_.Match(field_, prepared, latest, linear, angular);
     increment = best.pose.inverse() * match.pose;
   }
   latest_node_index_ = best.node->index;

@@ -54,6 +54,11 @@ struct SlamOptions {
   // particles spread by this much around it instead of by the odometry noise model.
   double scan_prior_sigma_meters = 0.02;
   double scan_prior_sigma_radians = DegreesToRadians(0.5);
+  // Without odometry the search window grows with the time since the last scan, up to the
+  // correlative matcher's full window: a 40 Hz laser needs centimetres, a log that kept one
+  // scan in fifteen needs a metre. Bounds on how fast the robot can move:
+  double max_speed_meters_per_second = 1.5;
+  double max_turn_radians_per_second = DegreesToRadians(120.0);
   std::uint64_t seed = 1;
   MotionModelOptions motion;
   ScanMatcherOptions matcher;
@@ -130,6 +135,12 @@ class RbpfSlam {
   int node_count_ = 0;
   int latest_node_index_ = -1;
   Rigid2 latest_node_from_robot_;
+  double last_scan_stamp_seconds_ = 0.0;
+  // The correlative field of the best particle's map, rebuilt when that map changes or the
+  // robot nears the field's edge.
+  CorrelativeField field_;
+  int field_particle_ = -1;
+  int field_node_count_ = -1;
   std::mt19937_64 resample_rng_;
 };
 

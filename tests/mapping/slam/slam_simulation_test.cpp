@@ -1,0 +1,90 @@
+// Integration: the simulator's log through the SLAM filter, scored against ground truth.
+
+#include <catch2/catch.hpp>
+
+#include "drivers/simulator/simulator.h"
+#include "mapping/evaluation/trajectory_metrics.h"
+#include "mapping/slam/rbpf_slam.h"
+
+namespace richmap {
+namespace {
+
+struct Run {
+  AbsoluteResult absolute;
+  double wall_agreement = 0.0;  // share of true wall cells within one cell of a mapped wall
+};
+
+Run MapWarehouse(bool with_odometry, double seconds) {
+  sim::SimulatorOptions sim_options;
+  sim_options.thermal.enabled = sim_options.camera.enabled = false;
+  sim_options.odometry.enabled = with_odometry;
+  sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), sim_options, 5);
+  SlamOptions options;
+  options.particles = 8;
+  options.use_odometry = with_odometry;
+  RbpfSlam slam(options);
+  std::vector<StampedPose> truth;
+  std::vector<std::pair<double, std::pair<int, Rigid2>>> estimates;
+  while (simulator.now_seconds() < seconds) {
+    for (const auto& m : simulator.Step()) {
+      const auto* scan = std::get_if<LaserScan>(&m);
+      if (scan == nullptr) continue;
+      // A tenth of the scans keeps the test quick; 4 Hz is still ample for a 0.5 m/s robot.
+      if (static_cast<int>(std::lround(scan->stamp_seconds * 40)) % 10 != 0) continue;
+      REQUIRE(slam.AddScan(*scan, scan->odom_from_robot).ok());
+      truth.push_back({scan->stamp_seconds, simulator.true_pose()});
+      estimates.push_back({scan->stamp_seconds, {slam.latest_node_index(), slam.latest_node_from_robot()}});
+    }
+  }
+  const std::vector<Rigid2> nodes = slam.BestTrajectory();
+  std::vector<StampedPose> estimate;
+  for (const auto& [stamp, e] : estimates) estimate.push_back({stamp, nodes[e.first] * e.second});
+  Run run;
+  run.absolute = EvaluateAbsolute(estimate, truth, 1e-6);
+
+  // Map agreement, in the estimate's frame aligned to the truth.
+  const sim::TrueOccupancyGrid true_grid = simulator.TrueOccupancy(0.05);
+  const OccupancyGrid& grid = slam.particle(slam.best_particle()).grid;
+  const Rigid2 estimate_from_truth = run.absolute.truth_from_estimate.inverse();
+  int walls = 0, agreeing = 0;
+  for (int row = 0; row < true_grid.geometry.height_cells; ++row) {
+    for (int col = 0; col < true_grid.geometry.width_cells; ++col) {
+      if (true_grid.At(col, row) != CellOccupancy::kOccupied) continue;
+      const Eigen::Vector2i cell = grid.CellOf(estimate_from_truth * true_grid.geometry.CellCenter(col, row));
+      // Only walls the laser could have seen: the estimate's cell must be known.
+      if (!grid.Get(cell).known()) continue;
+      ++walls;
+      bool found = false;
+      for (int dy = -1; dy <= 1 && !found; ++dy) {
+        for (int dx = -1; dx <= 1 && !found; ++dx) {
+          const OccupancyCell& c = grid.Get(cell + Eigen::Vector2i(dx, dy));
+          found = c.hits > 0 && c.occupancy() >= 0.25f;
+        }
+      }
+      agreeing += found;
+    }
+  }
+  run.wall_agreement = walls > 0 ? static_cast<double>(agreeing) / walls : 0.0;
+  return run;
+}
+
+TEST_CASE("SLAM with odometry maps the simulated warehouse to centimetres", "[mapping][slam][integration]") {
+  const Run run = MapWarehouse(/*with_odometry=*/true, 120.0);
+  INFO("ATE RMSE " << run.absolute.rmse_meters << " m, agreement " << run.wall_agreement);
+  CHECK(run.absolute.matched > 400);
+  CHECK(run.absolute.rmse_meters < 0.03);  // measured 0.015
+  CHECK(run.absolute.rotation_degrees.mean < 0.3);
+  CHECK(run.wall_agreement > 0.98);  // measured 0.994
+}
+
+TEST_CASE("SLAM without odometry maps the simulated warehouse from the laser alone", "[mapping][slam][integration]") {
+  const Run run = MapWarehouse(/*with_odometry=*/false, 120.0);
+  INFO("ATE RMSE " << run.absolute.rmse_meters << " m, agreement " << run.wall_agreement);
+  CHECK(run.absolute.matched > 400);
+  CHECK(run.absolute.rmse_meters < 0.04);  // measured 0.021
+  CHECK(run.absolute.rotation_degrees.mean < 0.3);
+  CHECK(run.wall_agreement > 0.98);  // measured 0.994
+}
+
+}  // namespace
+}  // namespace richmap
