@@ -18,6 +18,7 @@ namespace richmap {
 template <typename Cell, int kTileSizeLog2 = 6>
 class TiledGrid {
  public:
+  static constexpr int kTileSizeShift = kTileSizeLog2;
   static constexpr int kTileSize = 1 << kTileSizeLog2;
   using Tile = std::array<Cell, kTileSize * kTileSize>;
 

@@ -39,25 +39,37 @@ MatchResult ScanMatcher::Evaluate(const OccupancyGrid& grid, const PreparedScan&
   const double likelihood_scale = 1.0 / (2.0 * options_.likelihood_sigma_meters * options_.likelihood_sigma_meters);
   const double max_d2 = options_.max_match_distance_meters * options_.max_match_distance_meters;
   const int k = options_.kernel_cells;
+  constexpr int kShift = OccupancyGrid::kTileSizeShift, kSize = OccupancyGrid::kTileSize;
   for (std::size_t i = 0; i < scan.endpoints.size(); ++i) {
     const Eigen::Vector2d hit = pose * scan.endpoints[i];
     const Eigen::Vector2i cell = grid.CellOf(hit);
     const Eigen::Vector2i free_offset = grid.CellOf(pose * scan.before_endpoints[i]) - cell;
+    // Fast path: the whole window and its free-side cells lie in one tile (nearly always);
+    // a missing tile means nothing was ever seen there.
+    const OccupancyGrid::Tile* tile = grid.FindTile(cell.x() >> kShift, cell.y() >> kShift);
+    const int lx = cell.x() & (kSize - 1), ly = cell.y() & (kSize - 1);
+    const int margin = k + std::max(std::abs(free_offset.x()), std::abs(free_offset.y()));
+    const bool window_in_one_tile = lx >= margin && ly >= margin && lx < kSize - margin && ly < kSize - margin;
+    const bool in_tile = window_in_one_tile && tile != nullptr;
     double best = max_d2;
     bool found = false;
-    for (int dy = -k; dy <= k; ++dy) {
-      for (int dx = -k; dx <= k; ++dx) {
-        const Eigen::Vector2i c = cell + Eigen::Vector2i(dx, dy);
-        const OccupancyCell& occupied = grid.Get(c);
-        // Occupied: hit at least once in four visits. The cell before it must not be.
-        if (occupied.hits == 0 || 4 * occupied.hits < occupied.visits) continue;
-        const OccupancyCell& before = grid.Get(c + free_offset);
-        if (before.hits > 0 && 4 * before.hits >= before.visits) continue;
-        const Eigen::Vector2d mean = grid.CellCenter(c) + Eigen::Vector2d(occupied.hit_sum_x, occupied.hit_sum_y) / occupied.hits;
-        const double d2 = (hit - mean).squaredNorm();
-        if (d2 < best) {
-          best = d2;
-          found = true;
+    if (!(window_in_one_tile && tile == nullptr)) {
+      for (int dy = -k; dy <= k; ++dy) {
+        for (int dx = -k; dx <= k; ++dx) {
+          const Eigen::Vector2i c = cell + Eigen::Vector2i(dx, dy);
+          const OccupancyCell& occupied = in_tile ? (*tile)[((ly + dy) << kShift) + lx + dx] : grid.Get(c);
+          // Occupied: hit at least once in four visits. The cell before it must not be.
+          if (occupied.hits == 0 || 4 * occupied.hits < occupied.visits) continue;
+          const OccupancyCell& before =
+              in_tile ? (*tile)[((ly + dy + free_offset.y()) << kShift) + lx + dx + free_offset.x()] : grid.Get(c + free_offset);
+          if (before.hits > 0 && 4 * before.hits >= before.visits) continue;
+          const double mx = (c.x() + 0.5) * grid.resolution_meters() + occupied.hit_sum_x / occupied.hits;
+          const double my = (c.y() + 0.5) * grid.resolution_meters() + occupied.hit_sum_y / occupied.hits;
+          const double d2 = (hit.x() - mx) * (hit.x() - mx) + (hit.y() - my) * (hit.y() - my);
+          if (d2 < best) {
+            best = d2;
+            found = true;
+          }
         }
       }
     }
