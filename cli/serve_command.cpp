@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <iostream>
 #include <mutex>
@@ -5,6 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/live_mapper.h"
+#include "mapping/sensor/jpeg_codec.h"
+#include "server/video/video_frame.h"
 #include "cli/flags.h"
 #include "drivers/replay/replay_source.h"
 #include "drivers/simulator/simulator_source.h"
@@ -63,6 +68,10 @@ int RunServe(const std::vector<std::string>& args) {
   flags.String("host", "0.0.0.0", "address to listen on");
   flags.Int("port", 8080, "TCP port (0 = any free port)");
   flags.String("webui", RICHMAP_WEBUI_DIR, "folder of the console's static files");
+  flags.Int("particles", 30, "SLAM particles");
+  flags.Double("tile-rate", 5.0, "map tile updates per second to each viewer (coalesced)");
+  flags.Double("thermal-min", 0.0, "thermal feed palette: C at the cold end");
+  flags.Double("thermal-max", 150.0, "thermal feed palette: C at the hot end");
   if (Status s = flags.Parse(args); !s.ok()) {
     std::cerr << s.message() << "\n";
     return 2;
@@ -148,12 +157,66 @@ int RunServe(const std::vector<std::string>& args) {
   server::HttpServerOptions http;
   http.address = flags.GetString("host");
   http.port = static_cast<int>(flags.GetInt("port"));
+  http.tile_rate_hz = flags.GetDouble("tile-rate");
   if (Status s = http.Validate(); !s.ok()) {
     std::cerr << s.message() << "\n";
     return 2;
   }
+  SlamOptions slam_options;
+  slam_options.particles = static_cast<int>(flags.GetInt("particles"));
+  slam_options.use_odometry = !flags.GetBool("no-odometry");
+  if (Status s = slam_options.Validate(); !s.ok()) {
+    std::cerr << "serve: " << s.message() << "\n";
+    return 2;
+  }
+  const float thermal_min = static_cast<float>(flags.GetDouble("thermal-min"));
+  const float thermal_max = static_cast<float>(flags.GetDouble("thermal-max"));
+  if (!(thermal_max > thermal_min)) {
+    std::cerr << "serve: --thermal-max must be above --thermal-min\n";
+    return 2;
+  }
+  LiveMapper mapper(slam_options);
+
+  server::LiveSources live;
+  live.snapshot = [&mapper] { return mapper.Latest(); };
+  live.pose_json = [&mapper] {
+    const auto [stamp, pose] = mapper.LatestPose();
+    return nlohmann::json{{"type", "pose"}, {"t", stamp}, {"x", pose.x_meters}, {"y", pose.y_meters},
+                          {"theta", pose.theta_radians}}
+        .dump();
+  };
+  live.status_json = [&] {
+    nlohmann::json j = status_json();
+    j["type"] = "status";
+    if (server::SnapshotPtr snap = mapper.Latest()) {
+      nlohmann::json path = nlohmann::json::array();
+      const std::size_t step = std::max<std::size_t>(1, snap->path_meters.size() / 400);
+      for (std::size_t i = 0; i < snap->path_meters.size(); i += step) {
+        path.push_back({std::round(snap->path_meters[i].x() * 100) / 100, std::round(snap->path_meters[i].y() * 100) / 100});
+      }
+      j["mapper"] = {{"scans", snap->scans}, {"processed", snap->processed}, {"particles", snap->particles},
+                     {"neff", snap->neff}, {"dropped", mapper.dropped()}, {"map_version", snap->version}};
+      j["path"] = path;
+    }
+    return j.dump();
+  };
+  live.command = [&](const std::string& text) -> std::string {
+    nlohmann::json c = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (!c.is_object() || !c.contains("type") || !c["type"].is_string()) {
+      return R"({"type":"error","message":"a command is a JSON object with a \"type\""})";
+    }
+    if (c["type"] == "teleop") {
+      if (simulator_source == nullptr) return R"({"type":"error","message":"teleop needs the simulator"})";
+      const double linear = c.value("linear", 0.0), angular = c.value("angular", 0.0);
+      if (!std::isfinite(linear) || !std::isfinite(angular)) return R"({"type":"error","message":"teleop: bad numbers"})";
+      simulator_source->SetVelocityCommand({std::clamp(linear, -0.8, 0.8), std::clamp(angular, -1.5, 1.5)});
+      return "";
+    }
+    return R"({"type":"error","message":"unknown command"})";
+  };
+
   server::ApiRouter router(server::StaticFiles(flags.GetString("webui")), status_json);
-  server::HttpServer server(http, [&router](const server::HttpRequest& r) { return router.Handle(r); });
+  server::HttpServer server(http, [&router](const server::HttpRequest& r) { return router.Handle(r); }, live);
 
   // Block the stop signals in every thread started from here on; the main thread waits
   // for them with sigwait (no polling, no handler races).
@@ -168,8 +231,24 @@ int RunServe(const std::vector<std::string>& args) {
     return 1;
   }
   Status started = source->Start([&](SensorMessage message) {
-    std::lock_guard<std::mutex> lock(health_mutex);
-    health.Record(message);  // a rejected message is counted there and goes no further
+    {
+      std::lock_guard<std::mutex> lock(health_mutex);
+      if (!health.Record(message).ok()) return;  // counted there; goes no further
+    }
+    if (std::holds_alternative<LaserScan>(message) || std::holds_alternative<Odometry>(message)) {
+      mapper.Push(std::move(message));
+    } else if (const auto* frame = std::get_if<CameraFrame>(&message)) {
+      // The camera's own JPEG, framed once for every viewer.
+      server.PublishVideo(0, std::make_shared<const std::vector<std::uint8_t>>(server::EncodeVideoMessage(
+                                 server::Feed::kVisible, frame->stamp_seconds, frame->width, frame->height, 0, 0, *frame->jpeg)));
+    } else if (const auto* thermal = std::get_if<ThermalFrame>(&message)) {
+      StatusOr<std::vector<std::uint8_t>> jpeg = EncodeJpeg(server::ColorizeThermal(*thermal, thermal_min, thermal_max), 85);
+      if (jpeg.ok()) {
+        server.PublishVideo(1, std::make_shared<const std::vector<std::uint8_t>>(server::EncodeVideoMessage(
+                                   server::Feed::kThermal, thermal->stamp_seconds, thermal->width, thermal->height,
+                                   thermal_min, thermal_max, *jpeg)));
+      }
+    }
   });
   if (!started.ok()) {
     std::cerr << "serve: " << started.message() << "\n";

@@ -1,7 +1,11 @@
-// The one translation unit that includes Beast/Asio for HTTP, to keep builds quick.
+// The one translation unit that includes Beast/Asio, to keep builds quick: the listener,
+// HTTP sessions, WebSocket sessions and the broadcaster (one job each, as in Beast's
+// chat-multi example — but every viewer's queue is bounded, see viewer_queue.h).
 #include "server/http/http_server.h"
 
 #include <atomic>
+#include <mutex>
+#include <set>
 #include <thread>
 
 #include <boost/asio.hpp>
@@ -13,30 +17,139 @@ namespace {
 namespace asio = boost::asio;
 namespace beast = boost::beast;
 namespace http = beast::http;
+namespace websocket = beast::websocket;
 using tcp = asio::ip::tcp;
 
-struct Shared {
+class WebSocketSession;
+
+// State shared by all sessions; touched only on the io thread (except the atomics).
+struct Hub {
   HttpServerOptions options;
   HttpHandler handler;
+  LiveSources live;
   std::atomic<int> connections{0};
+  TileTable tiles;
+  std::uint64_t snapshot_version = 0;
+  std::set<std::shared_ptr<WebSocketSession>> viewers;
+  mutable std::mutex counters_mutex;  // Counters() is read from other threads
+  ServerCounters counters;
 };
 
-class Session : public std::enable_shared_from_this<Session> {
+class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
  public:
-  Session(tcp::socket socket, std::shared_ptr<Shared> shared)
-      : stream_(std::move(socket)), shared_(std::move(shared)) {
-    ++shared_->connections;
+  WebSocketSession(tcp::socket socket, std::shared_ptr<Hub> hub) : ws_(std::move(socket)), hub_(std::move(hub)) {
+    ++hub_->connections;
   }
-  ~Session() { --shared_->connections; }
+  ~WebSocketSession() { --hub_->connections; }
+
+  void Accept(http::request<http::string_body> request) {
+    beast::get_lowest_layer(ws_).expires_never();
+    websocket::stream_base::timeout timeout = websocket::stream_base::timeout::suggested(beast::role_type::server);
+    timeout.idle_timeout = std::chrono::seconds(hub_->options.websocket_idle_timeout_seconds);
+    timeout.keep_alive_pings = true;
+    ws_.set_option(timeout);
+    ws_.read_message_max(hub_->options.max_websocket_message_bytes);
+    ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
+      if (ec) return;
+      self->hub_->viewers.insert(self);
+      {
+        std::lock_guard<std::mutex> lock(self->hub_->counters_mutex);
+        self->hub_->counters.viewers = static_cast<int>(self->hub_->viewers.size());
+      }
+      self->queue_.Resync(self->hub_->tiles.Keys());  // a new viewer gets every tile once
+      if (self->hub_->live.status_json) self->queue_.PushControl(MakeText(self->hub_->live.status_json()));
+      self->Kick();
+      self->Read();
+    });
+  }
+
+  ViewerQueue& queue() { return queue_; }
+
+  // Starts the next write unless one is in flight: one write at a time per viewer.
+  void Kick() {
+    if (writing_ || closed_) return;
+    std::optional<Outgoing> next = queue_.Next(hub_->tiles);
+    if (!next) return;
+    writing_ = true;
+    current_ = std::move(*next);
+    ws_.binary(current_.binary);
+    ws_.async_write(asio::buffer(*current_.bytes), [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+      self->writing_ = false;
+      self->queue_.Written(n);
+      {
+        std::lock_guard<std::mutex> lock(self->hub_->counters_mutex);
+        ++self->hub_->counters.messages_sent;
+        self->hub_->counters.bytes_sent += n;
+        if (self->current_.binary && !self->current_.bytes->empty() && (*self->current_.bytes)[0] == kTileMessageType) {
+          self->hub_->counters.tile_bytes_sent += n;
+        }
+      }
+      self->current_ = {};
+      if (ec) return self->Drop();
+      self->Kick();
+    });
+  }
+
+  void Drop() {
+    if (closed_) return;
+    closed_ = true;
+    {
+      std::lock_guard<std::mutex> lock(hub_->counters_mutex);
+      hub_->counters.resyncs += queue_.resyncs();
+      hub_->counters.dropped += queue_.dropped();
+    }
+    hub_->viewers.erase(shared_from_this());
+    std::lock_guard<std::mutex> lock(hub_->counters_mutex);
+    hub_->counters.viewers = static_cast<int>(hub_->viewers.size());
+  }
+
+ private:
+  void Read() {
+    ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+      if (ec) return self->Drop();  // closed, timed out, or a message over the limit
+      const std::string text = beast::buffers_to_string(self->buffer_.data());
+      self->buffer_.consume(self->buffer_.size());
+      self->OnMessage(text);
+      self->Read();
+    });
+  }
+
+  void OnMessage(const std::string& text) {
+    if (!ws_.got_text()) {
+      queue_.PushControl(MakeText(R"({"type":"error","message":"binary messages are not accepted"})"));
+    } else if (text.find("\"resync\"") != std::string::npos && text.find("\"type\"") != std::string::npos) {
+      queue_.Resync(hub_->tiles.Keys());
+    } else if (hub_->live.command) {
+      const std::string error = hub_->live.command(text);
+      if (!error.empty()) queue_.PushControl(MakeText(error));
+    }
+    Kick();
+  }
+
+  websocket::stream<beast::tcp_stream> ws_;
+  beast::flat_buffer buffer_;
+  std::shared_ptr<Hub> hub_;
+  ViewerQueue queue_;
+  Outgoing current_;
+  bool writing_ = false;
+  bool closed_ = false;
+};
+
+class HttpSession : public std::enable_shared_from_this<HttpSession> {
+ public:
+  HttpSession(tcp::socket socket, std::shared_ptr<Hub> hub) : stream_(std::move(socket)), hub_(std::move(hub)) {
+    ++hub_->connections;
+  }
+  ~HttpSession() { --hub_->connections; }
 
   void Run() { Read(); }
 
  private:
   void Read() {
     parser_.emplace();
-    parser_->body_limit(shared_->options.max_body_bytes);
-    parser_->header_limit(static_cast<std::uint32_t>(shared_->options.max_header_bytes));
-    stream_.expires_after(std::chrono::seconds(shared_->options.request_timeout_seconds));
+    parser_->body_limit(hub_->options.max_body_bytes);
+    parser_->header_limit(static_cast<std::uint32_t>(hub_->options.max_header_bytes));
+    stream_.expires_after(std::chrono::seconds(hub_->options.request_timeout_seconds));
     http::async_read(stream_, buffer_, *parser_,
                      [self = shared_from_this()](beast::error_code ec, std::size_t) { self->OnRead(ec); });
   }
@@ -47,11 +160,16 @@ class Session : public std::enable_shared_from_this<Session> {
       return Reply(Convert(JsonError(413, "request too large"), 11, false));
     }
     if (ec) return Close();  // timeout, reset, garbage: drop the peer
+    if (websocket::is_upgrade(parser_->get())) {
+      if (parser_->get().target() != "/ws") return Reply(Convert(JsonError(404, "WebSocket only at /ws"), 11, false));
+      std::make_shared<WebSocketSession>(stream_.release_socket(), hub_)->Accept(parser_->release());
+      return;
+    }
     const auto& req = parser_->get();
     HttpRequest request{std::string(req.method_string()), std::string(req.target()), req.body()};
     HttpResponse response;
     try {
-      response = shared_->handler(request);
+      response = hub_->handler(request);
     } catch (const std::exception& e) {
       response = JsonError(500, std::string("internal error: ") + e.what());
     }
@@ -71,7 +189,7 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void Reply(http::response<http::string_body> res) {
     response_ = std::make_shared<http::response<http::string_body>>(std::move(res));
-    stream_.expires_after(std::chrono::seconds(shared_->options.request_timeout_seconds));
+    stream_.expires_after(std::chrono::seconds(hub_->options.request_timeout_seconds));
     http::async_write(stream_, *response_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
       if (ec || !self->response_->keep_alive()) return self->Close();
       self->Read();
@@ -87,69 +205,124 @@ class Session : public std::enable_shared_from_this<Session> {
   beast::flat_buffer buffer_{8192};
   std::optional<http::request_parser<http::string_body>> parser_;
   std::shared_ptr<http::response<http::string_body>> response_;
-  std::shared_ptr<Shared> shared_;
+  std::shared_ptr<Hub> hub_;
 };
 
 }  // namespace
 
-class HttpServer::Impl {
+class HttpServer::Impl : public std::enable_shared_from_this<HttpServer::Impl> {
  public:
-  Impl(const HttpServerOptions& options, HttpHandler handler)
-      : shared_(std::make_shared<Shared>()), acceptor_(io_) {
-    shared_->options = options;
-    shared_->handler = std::move(handler);
+  Impl(const HttpServerOptions& options, HttpHandler handler, LiveSources live)
+      : hub_(std::make_shared<Hub>()), acceptor_(io_), tile_timer_(io_), pose_timer_(io_), status_timer_(io_) {
+    hub_->options = options;
+    hub_->handler = std::move(handler);
+    hub_->live = std::move(live);
   }
 
   Status Start() {
     beast::error_code ec;
-    const auto address = asio::ip::make_address(shared_->options.address, ec);
-    if (ec) return Status::Error("server: bad listen address '" + shared_->options.address + "'");
-    const tcp::endpoint endpoint(address, static_cast<unsigned short>(shared_->options.port));
+    const auto address = asio::ip::make_address(hub_->options.address, ec);
+    if (ec) return Status::Error("server: bad listen address '" + hub_->options.address + "'");
+    const tcp::endpoint endpoint(address, static_cast<unsigned short>(hub_->options.port));
     acceptor_.open(endpoint.protocol(), ec);
     if (!ec) acceptor_.set_option(asio::socket_base::reuse_address(true), ec);
     if (!ec) acceptor_.bind(endpoint, ec);
     if (!ec) acceptor_.listen(asio::socket_base::max_listen_connections, ec);
     if (ec) {
-      return Status::Error("server: cannot listen on " + shared_->options.address + ":" +
-                           std::to_string(shared_->options.port) + " (" + ec.message() + ")");
+      return Status::Error("server: cannot listen on " + hub_->options.address + ":" +
+                           std::to_string(hub_->options.port) + " (" + ec.message() + ")");
     }
     port_ = acceptor_.local_endpoint().port();
     Accept();
+    Every(tile_timer_, hub_->options.tile_rate_hz, [this] { BroadcastTiles(); });
+    Every(pose_timer_, hub_->options.pose_rate_hz, [this] { BroadcastText(hub_->live.pose_json, true); });
+    Every(status_timer_, hub_->options.status_rate_hz, [this] { BroadcastText(hub_->live.status_json, false); });
     thread_ = std::thread([this] { io_.run(); });
     return Status::Ok();
   }
 
   void Stop() {
-    asio::post(io_, [this] {
-      beast::error_code ignored;
-      acceptor_.close(ignored);
-    });
+    if (stopped_.exchange(true)) return;
     io_.stop();
     if (thread_.joinable()) thread_.join();
+    hub_->viewers.clear();  // sessions hold the hub: break the cycle
   }
 
   int port() const { return port_; }
+
+  void PublishVideo(int feed, Message frame) {
+    asio::post(io_, [this, feed, frame = std::move(frame)] {
+      for (const auto& v : hub_->viewers) {
+        v->queue().SetVideo(feed, frame);
+        v->Kick();
+      }
+    });
+  }
+
+  ServerCounters Counters() const {
+    std::lock_guard<std::mutex> lock(hub_->counters_mutex);
+    return hub_->counters;
+  }
 
  private:
   void Accept() {
     acceptor_.async_accept([this](beast::error_code ec, tcp::socket socket) {
       if (ec == asio::error::operation_aborted) return;
       if (!ec) {
-        if (shared_->connections.load() >= shared_->options.max_connections) {
+        if (hub_->connections.load() >= hub_->options.max_connections) {
           beast::error_code ignored;
           socket.close(ignored);  // over the limit: refuse rather than grow without bound
         } else {
-          std::make_shared<Session>(std::move(socket), shared_)->Run();
+          std::make_shared<HttpSession>(std::move(socket), hub_)->Run();
         }
       }
       Accept();
     });
   }
 
+  template <typename Fn>
+  void Every(asio::steady_timer& timer, double rate_hz, Fn fn) {
+    if (!(rate_hz > 0.0)) return;
+    timer.expires_after(std::chrono::microseconds(static_cast<std::int64_t>(1e6 / rate_hz)));
+    timer.async_wait([this, &timer, rate_hz, fn](beast::error_code ec) {
+      if (ec) return;
+      fn();
+      Every(timer, rate_hz, fn);
+    });
+  }
+
+  void BroadcastTiles() {
+    if (!hub_->live.snapshot) return;
+    SnapshotPtr snapshot = hub_->live.snapshot();
+    if (!snapshot || snapshot->version == hub_->snapshot_version) return;
+    hub_->snapshot_version = snapshot->version;
+    const std::vector<TileKey> changed = hub_->tiles.Update(*snapshot);
+    if (changed.empty()) return;
+    for (const auto& v : hub_->viewers) {
+      v->queue().MarkTiles(changed);
+      v->Kick();
+    }
+  }
+
+  void BroadcastText(const std::function<std::string()>& source, bool latest_only) {
+    if (!source || hub_->viewers.empty()) return;
+    const Message text = MakeText(source());  // built once for every viewer
+    for (const auto& v : hub_->viewers) {
+      if (latest_only) {
+        v->queue().SetPose(text);
+      } else if (!v->queue().PushControl(text)) {
+        v->queue().Resync(hub_->tiles.Keys());  // its control backlog overflowed
+      }
+      v->Kick();
+    }
+  }
+
   asio::io_context io_{1};
-  std::shared_ptr<Shared> shared_;
+  std::shared_ptr<Hub> hub_;
   tcp::acceptor acceptor_;
+  asio::steady_timer tile_timer_, pose_timer_, status_timer_;
   std::thread thread_;
+  std::atomic<bool> stopped_{false};
   int port_ = 0;
 };
 
@@ -157,16 +330,19 @@ Status HttpServerOptions::Validate() const {
   if (port < 0 || port > 65535) return Status::Error("server: --port must be 0..65535");
   if (max_connections < 1) return Status::Error("server: max_connections must be >= 1");
   if (request_timeout_seconds < 1) return Status::Error("server: request_timeout_seconds must be >= 1");
+  if (!(tile_rate_hz > 0.0 && tile_rate_hz <= 100.0)) return Status::Error("server: --tile-rate must be in (0, 100] Hz");
   return Status::Ok();
 }
 
-HttpServer::HttpServer(const HttpServerOptions& options, HttpHandler handler)
-    : impl_(std::make_unique<Impl>(options, std::move(handler))) {}
+HttpServer::HttpServer(const HttpServerOptions& options, HttpHandler handler, LiveSources live)
+    : impl_(std::make_shared<Impl>(options, std::move(handler), std::move(live))) {}
 HttpServer::~HttpServer() { Stop(); }
 Status HttpServer::Start() { return impl_->Start(); }
 void HttpServer::Stop() {
   if (impl_) impl_->Stop();
 }
 int HttpServer::port() const { return impl_->port(); }
+void HttpServer::PublishVideo(int feed, Message frame) { impl_->PublishVideo(feed, std::move(frame)); }
+ServerCounters HttpServer::Counters() const { return impl_->Counters(); }
 
 }  // namespace richmap::server

@@ -1,12 +1,17 @@
 #pragma once
-// HttpServer: Boost.Beast HTTP on one port, with bounded request sizes and timeouts so a
-// hostile or dead client costs bounded memory and time. Runs its own io_context thread.
+// HttpServer: Boost.Beast HTTP and WebSocket (at /ws) on one port, with bounded request
+// sizes and timeouts so a hostile or dead client costs bounded memory and time. Runs its
+// own io_context thread; every session and the broadcaster live on it, so the per-viewer
+// state needs no locks. Only this file's .cpp includes Beast/Asio.
 
+#include <functional>
 #include <memory>
 #include <string>
 
 #include "mapping/common/status.h"
 #include "server/http/http_types.h"
+#include "server/live/map_snapshot.h"
+#include "server/live/viewer_queue.h"
 
 namespace richmap::server {
 
@@ -15,14 +20,37 @@ struct HttpServerOptions {
   int port = 8080;  // 0 picks a free port (tests)
   std::size_t max_body_bytes = 64 * 1024;
   std::size_t max_header_bytes = 8 * 1024;
+  std::size_t max_websocket_message_bytes = 64 * 1024;
   int request_timeout_seconds = 15;  // slowloris: a request must arrive whole in this time
+  int websocket_idle_timeout_seconds = 20;  // pings keep live peers; a dead one is dropped
   int max_connections = 256;
+  double tile_rate_hz = 5.0;  // map tile updates are coalesced to this rate
+  double pose_rate_hz = 10.0;
+  double status_rate_hz = 1.0;
   Status Validate() const;
+};
+
+// What the live WebSocket side reads; each is called on the server's thread.
+struct LiveSources {
+  std::function<SnapshotPtr()> snapshot;          // latest map snapshot (may be null)
+  std::function<std::string()> pose_json;         // {"type":"pose",...}
+  std::function<std::string()> status_json;       // {"type":"status",...}
+  // A text command from a viewer ({"type":"teleop",...}); returns an error text or "".
+  std::function<std::string(const std::string&)> command;
+};
+
+struct ServerCounters {
+  int viewers = 0;
+  std::uint64_t messages_sent = 0;
+  std::uint64_t bytes_sent = 0;
+  std::uint64_t tile_bytes_sent = 0;
+  std::uint64_t resyncs = 0;
+  std::uint64_t dropped = 0;
 };
 
 class HttpServer {
  public:
-  HttpServer(const HttpServerOptions& options, HttpHandler handler);
+  HttpServer(const HttpServerOptions& options, HttpHandler handler, LiveSources live = {});
   ~HttpServer();
   HttpServer(const HttpServer&) = delete;
   HttpServer& operator=(const HttpServer&) = delete;
@@ -32,9 +60,13 @@ class HttpServer {
   void Stop();
   int port() const;
 
+  // Thread-safe: hands a video frame (already framed for the wire) to every viewer.
+  void PublishVideo(int feed, Message frame);
+  ServerCounters Counters() const;
+
  private:
   class Impl;
-  std::unique_ptr<Impl> impl_;
+  std::shared_ptr<Impl> impl_;
 };
 
 }  // namespace richmap::server

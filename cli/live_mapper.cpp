@@ -1,0 +1,62 @@
+#include "cli/live_mapper.h"
+
+namespace richmap::cli {
+
+LiveMapper::LiveMapper(const SlamOptions& options)
+    : options_(options),
+      pool_(0),
+      slam_(options, [this](int n, const std::function<void(int)>& body) { pool_.For(n, body); }) {
+  thread_ = std::thread([this] { Run(); });
+}
+
+LiveMapper::~LiveMapper() {
+  queue_.Close();
+  if (thread_.joinable()) thread_.join();
+}
+
+server::SnapshotPtr LiveMapper::Latest() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return latest_;
+}
+
+std::pair<double, Rigid2> LiveMapper::LatestPose() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return {pose_stamp_, pose_};
+}
+
+void LiveMapper::Run() {
+  std::uint64_t version = 0;
+  while (std::optional<SensorMessage> message = queue_.Pop()) {
+    if (const auto* odom = std::get_if<Odometry>(&*message)) {
+      odometry_ = odom->odom_from_robot;
+      continue;
+    }
+    const auto* scan = std::get_if<LaserScan>(&*message);
+    if (scan == nullptr) continue;
+    std::optional<Rigid2> odometry = scan->odom_from_robot ? scan->odom_from_robot : odometry_;
+    StatusOr<bool> processed = slam_.AddScan(*scan, options_.use_odometry ? odometry : std::nullopt);
+    if (!processed.ok()) continue;  // counted in the statistics; the map is untouched
+    const Particle& best = slam_.particle(slam_.best_particle());
+    // The latest estimate: the best particle's newest node composed with the motion since.
+    const Rigid2 pose = best.pose * slam_.latest_node_from_robot();
+    std::lock_guard<std::mutex> lock(mutex_);
+    pose_ = pose;
+    pose_stamp_ = scan->stamp_seconds;
+    if (!*processed && latest_) continue;
+    path_.clear();
+    for (const Rigid2& node : slam_.BestTrajectory()) path_.push_back(node.translation());
+    auto snapshot = std::make_shared<server::MapSnapshot>();
+    snapshot->version = ++version;
+    snapshot->stamp_seconds = scan->stamp_seconds;
+    snapshot->occupancy = best.grid;  // shares tiles; the mapper's next write clones them
+    snapshot->map_from_robot = pose;
+    snapshot->path_meters = path_;
+    snapshot->scans = slam_.statistics().scans;
+    snapshot->processed = slam_.statistics().processed;
+    snapshot->particles = slam_.particle_count();
+    snapshot->neff = slam_.statistics().last_neff;
+    latest_ = std::move(snapshot);
+  }
+}
+
+}  // namespace richmap::cli

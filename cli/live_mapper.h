@@ -1,0 +1,47 @@
+#pragma once
+// LiveMapper: the one writer of the map. Its thread takes laser scans and odometry from a
+// bounded queue (drop-oldest, 256), runs the RBPF, and after each processed reading
+// publishes an immutable MapSnapshot; readers take the latest under a short lock.
+
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "mapping/sensor/sensor_source.h"
+#include "mapping/slam/rbpf_slam.h"
+#include "runtime/bounded_queue.h"
+#include "runtime/thread_pool.h"
+#include "server/live/map_snapshot.h"
+
+namespace richmap::cli {
+
+class LiveMapper {
+ public:
+  explicit LiveMapper(const SlamOptions& options);
+  ~LiveMapper();
+
+  // From any thread; laser scans and odometry only.
+  void Push(SensorMessage message) { queue_.Push(std::move(message)); }
+
+  server::SnapshotPtr Latest() const;
+  // Latest pose estimate (every scan, processed or not) and its stamp.
+  std::pair<double, Rigid2> LatestPose() const;
+  std::uint64_t dropped() const { return queue_.dropped(); }
+
+ private:
+  void Run();
+
+  SlamOptions options_;
+  ThreadPool pool_;
+  RbpfSlam slam_;
+  BoundedQueue<SensorMessage> queue_{256};
+  std::thread thread_;
+  mutable std::mutex mutex_;
+  server::SnapshotPtr latest_;
+  double pose_stamp_ = 0.0;
+  Rigid2 pose_;
+  std::optional<Rigid2> odometry_;
+  std::vector<Eigen::Vector2d> path_;
+};
+
+}  // namespace richmap::cli

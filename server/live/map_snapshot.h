@@ -1,0 +1,28 @@
+#pragma once
+// MapSnapshot: what the mapper publishes for the network side — an immutable copy of the
+// best particle's map (tiles shared copy-on-write, so the copy is cheap and later writes
+// never touch it), the robot's pose and path, and the mapper's state.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mapping/common/rigid2.h"
+#include "mapping/grid/occupancy_grid.h"
+
+namespace richmap::server {
+
+struct MapSnapshot {
+  std::uint64_t version = 0;
+  double stamp_seconds = 0.0;
+  OccupancyGrid occupancy{0.05};
+  Rigid2 map_from_robot;
+  std::vector<Eigen::Vector2d> path_meters;
+  int scans = 0, processed = 0, particles = 0;
+  double neff = 0.0;
+};
+
+using SnapshotPtr = std::shared_ptr<const MapSnapshot>;
+
+}  // namespace richmap::server

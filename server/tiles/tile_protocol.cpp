@@ -1,0 +1,88 @@
+#include "server/tiles/tile_protocol.h"
+
+#include <cstring>
+
+#include <zlib.h>
+
+namespace richmap::server {
+namespace {
+
+void PutU32(std::vector<std::uint8_t>* out, std::size_t at, std::uint32_t v) {
+  for (int i = 0; i < 4; ++i) (*out)[at + i] = static_cast<std::uint8_t>(v >> (8 * i));
+}
+std::uint32_t GetU32(const std::vector<std::uint8_t>& in, std::size_t at) {
+  std::uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(in[at + i]) << (8 * i);
+  return v;
+}
+
+}  // namespace
+
+TileBytes RenderOccupancyTile(const OccupancyGrid& grid, int tile_x, int tile_y) {
+  TileBytes bytes;
+  bytes.fill(kUnknownByte);
+  const OccupancyGrid::Tile* tile = grid.FindTile(tile_x, tile_y);
+  if (tile == nullptr) return bytes;
+  for (std::size_t i = 0; i < kTileBytes; ++i) {
+    const OccupancyCell& c = (*tile)[i];
+    if (c.known()) bytes[i] = static_cast<std::uint8_t>(254.0f * (1.0f - c.occupancy()) + 0.5f);
+  }
+  return bytes;
+}
+
+std::vector<std::uint8_t> EncodeTileMessage(Layer layer, int tile_x, int tile_y, std::uint32_t version,
+                                            float resolution_meters, const TileBytes& bytes, const TileBytes* base,
+                                            std::uint32_t base_version) {
+  TileBytes body = bytes;
+  if (base != nullptr) {
+    for (std::size_t i = 0; i < kTileBytes; ++i) body[i] ^= (*base)[i];
+  }
+  uLongf compressed_size = compressBound(kTileBytes);
+  std::vector<std::uint8_t> out(kTileHeaderBytes + compressed_size);
+  compress2(out.data() + kTileHeaderBytes, &compressed_size, body.data(), kTileBytes, Z_BEST_SPEED);
+  out.resize(kTileHeaderBytes + compressed_size);
+  out[0] = kTileMessageType;
+  out[1] = static_cast<std::uint8_t>(layer);
+  out[2] = base == nullptr ? 1 : 0;
+  out[3] = 0;
+  PutU32(&out, 4, static_cast<std::uint32_t>(tile_x));
+  PutU32(&out, 8, static_cast<std::uint32_t>(tile_y));
+  PutU32(&out, 12, version);
+  PutU32(&out, 16, base == nullptr ? 0 : base_version);
+  std::uint32_t resolution_bits;
+  std::memcpy(&resolution_bits, &resolution_meters, 4);
+  PutU32(&out, 20, resolution_bits);
+  return out;
+}
+
+StatusOr<TileMessage> ParseTileMessage(const std::vector<std::uint8_t>& in) {
+  if (in.size() < kTileHeaderBytes + 2) return Status::Error("tile message: shorter than its header");
+  if (in[0] != kTileMessageType) return Status::Error("tile message: wrong type byte");
+  if (in[1] > 2) return Status::Error("tile message: unknown layer");
+  TileMessage m;
+  m.layer = static_cast<Layer>(in[1]);
+  m.keyframe = (in[2] & 1) != 0;
+  m.tile_x = static_cast<std::int32_t>(GetU32(in, 4));
+  m.tile_y = static_cast<std::int32_t>(GetU32(in, 8));
+  m.version = GetU32(in, 12);
+  m.base_version = GetU32(in, 16);
+  const std::uint32_t bits = GetU32(in, 20);
+  std::memcpy(&m.resolution_meters, &bits, 4);
+  m.payload.assign(in.begin() + kTileHeaderBytes, in.end());
+  return m;
+}
+
+StatusOr<TileBytes> ApplyTileMessage(const TileMessage& m, const TileBytes* base) {
+  TileBytes bytes;
+  uLongf size = kTileBytes;
+  if (uncompress(bytes.data(), &size, m.payload.data(), m.payload.size()) != Z_OK || size != kTileBytes) {
+    return Status::Error("tile message: payload does not inflate to one tile");
+  }
+  if (!m.keyframe) {
+    if (base == nullptr) return Status::Error("tile message: a diff needs the base tile");
+    for (std::size_t i = 0; i < kTileBytes; ++i) bytes[i] ^= (*base)[i];
+  }
+  return bytes;
+}
+
+}  // namespace richmap::server

@@ -1,0 +1,49 @@
+#pragma once
+// TileProtocol: the binary WebSocket message for one map tile — a keyframe (the tile's cell
+// bytes) or a diff (the XOR of the new bytes with a version the viewer already has), either
+// way zlib-deflated so the browser's DecompressionStream("deflate") decodes it. Pure: bytes in,
+// bytes out; PROTOCOL.md documents the layout.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "mapping/common/status.h"
+#include "mapping/grid/occupancy_grid.h"
+
+namespace richmap::server {
+
+constexpr int kTileCells = OccupancyGrid::kTileSize;  // the wire tile is the storage tile
+constexpr std::size_t kTileBytes = static_cast<std::size_t>(kTileCells) * kTileCells;
+using TileBytes = std::array<std::uint8_t, kTileBytes>;
+
+enum class Layer : std::uint8_t { kOccupancy = 0, kTemperature = 1, kObjects = 2 };
+
+// Occupancy cell bytes: 0 = always hit .. 254 = always free, 255 = never seen. Row 0 is the
+// tile's lowest y (south); within a row, x grows east.
+constexpr std::uint8_t kUnknownByte = 255;
+TileBytes RenderOccupancyTile(const OccupancyGrid& grid, int tile_x, int tile_y);
+
+struct TileMessage {
+  Layer layer = Layer::kOccupancy;
+  bool keyframe = true;
+  int tile_x = 0, tile_y = 0;
+  std::uint32_t version = 0;
+  std::uint32_t base_version = 0;  // the version a diff applies to; 0 for keyframes
+  float resolution_meters = 0.05f;
+  std::vector<std::uint8_t> payload;  // zlib-deflated bytes (keyframe) or XOR (diff)
+};
+
+constexpr std::uint8_t kTileMessageType = 1;
+constexpr std::size_t kTileHeaderBytes = 24;
+
+// `base` null: a keyframe; else a diff against it.
+std::vector<std::uint8_t> EncodeTileMessage(Layer layer, int tile_x, int tile_y, std::uint32_t version,
+                                            float resolution_meters, const TileBytes& bytes,
+                                            const TileBytes* base, std::uint32_t base_version);
+StatusOr<TileMessage> ParseTileMessage(const std::vector<std::uint8_t>& message);
+// Applies a parsed message: the new tile bytes, given the viewer's copy for a diff.
+StatusOr<TileBytes> ApplyTileMessage(const TileMessage& message, const TileBytes* base);
+
+}  // namespace richmap::server

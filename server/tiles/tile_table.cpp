@@ -1,0 +1,60 @@
+#include "server/tiles/tile_table.h"
+
+namespace richmap::server {
+
+std::vector<TileKey> TileTable::Update(const MapSnapshot& snapshot) {
+  std::vector<TileKey> changed;
+  const OccupancyGrid& grid = snapshot.occupancy;
+  resolution_meters_ = static_cast<float>(grid.resolution_meters());
+  const Eigen::Vector2i t0 = grid.min_tile(), n = grid.tile_count();
+  for (int ty = t0.y(); ty < t0.y() + n.y(); ++ty) {
+    for (int tx = t0.x(); tx < t0.x() + n.x(); ++tx) {
+      const void* identity = grid.TileIdentity(tx, ty);
+      if (identity == nullptr) continue;
+      const TileKey key{Layer::kOccupancy, tx, ty};
+      Entry& e = entries_[key];
+      if (e.identity == identity) continue;
+      e.identity = identity;
+      e.version = next_version_++;
+      e.history.emplace_back(e.version, std::make_shared<const TileBytes>(RenderOccupancyTile(grid, tx, ty)));
+      if (e.history.size() > kHistory) e.history.pop_front();
+      e.encoded.clear();
+      changed.push_back(key);
+    }
+  }
+  return changed;
+}
+
+std::uint32_t TileTable::Version(const TileKey& key) const {
+  auto it = entries_.find(key);
+  return it == entries_.end() ? 0 : it->second.version;
+}
+
+std::vector<TileKey> TileTable::Keys() const {
+  std::vector<TileKey> keys;
+  for (const auto& [key, e] : entries_) keys.push_back(key);
+  return keys;
+}
+
+Message TileTable::MessageFor(const TileKey& key, std::uint32_t have_version) {
+  auto it = entries_.find(key);
+  if (it == entries_.end() || it->second.history.empty()) return nullptr;
+  Entry& e = it->second;
+  // A base we no longer keep means a keyframe.
+  const TileBytes* base = nullptr;
+  std::uint32_t base_version = 0;
+  for (const auto& [version, bytes] : e.history) {
+    if (version == have_version && version != e.version) {
+      base = bytes.get();
+      base_version = version;
+    }
+  }
+  auto cached = e.encoded.find(base_version);
+  if (cached != e.encoded.end()) return cached->second;
+  Message m = std::make_shared<const std::vector<std::uint8_t>>(EncodeTileMessage(
+      key.layer, key.x, key.y, e.version, resolution_meters_, *e.history.back().second, base, base_version));
+  e.encoded.emplace(base_version, m);
+  return m;
+}
+
+}  // namespace richmap::server

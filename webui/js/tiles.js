@@ -1,0 +1,79 @@
+// Tiles: decodes the server's tile messages (server/protocol/PROTOCOL.md) and keeps each
+// tile's cell bytes and an image of it. A diff is the XOR against the version held here.
+const HEADER_BYTES = 24;
+export const TILE_CELLS = 64;
+
+async function inflate(bytes) {
+  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate'));
+  return new Uint8Array(await new Response(stream).arrayBuffer());
+}
+
+function occupancyColour(value) {
+  if (value === 255) return [127, 130, 133];  // never seen
+  return [value, value, value];               // 0 always hit (black) .. 254 free (white)
+}
+
+export class TileStore {
+  constructor() {
+    this.tiles = new Map();  // "layer:x:y" -> {x, y, version, bytes, canvas}
+    this.resolution = 0.05;
+    this.pending = Promise.resolve();
+    this.onChange = () => {};
+  }
+
+  key(layer, x, y) { return `${layer}:${x}:${y}`; }
+
+  clear() { this.tiles.clear(); this.onChange(); }
+
+  // Messages are applied in arrival order: each may depend on the one before.
+  receive(message) {
+    this.pending = this.pending.then(() => this.apply(message)).catch((e) => console.warn('tile', e));
+  }
+
+  async apply(message) {
+    const view = new DataView(message.buffer, message.byteOffset, message.byteLength);
+    const layer = message[1], keyframe = (message[2] & 1) === 1;
+    const x = view.getInt32(4, true), y = view.getInt32(8, true);
+    const version = view.getUint32(12, true), base = view.getUint32(16, true);
+    this.resolution = view.getFloat32(20, true);
+    const body = await inflate(message.subarray(HEADER_BYTES));
+    const key = this.key(layer, x, y);
+    const held = this.tiles.get(key);
+    if (!keyframe) {
+      if (!held || held.version !== base) throw new Error(`diff for ${key} against ${base}, held ${held && held.version}`);
+      for (let i = 0; i < body.length; i++) body[i] ^= held.bytes[i];
+    }
+    const tile = held || { x, y, layer, canvas: document.createElement('canvas') };
+    tile.version = version;
+    tile.bytes = body;
+    this.draw(tile);
+    this.tiles.set(key, tile);
+    this.onChange();
+  }
+
+  draw(tile) {
+    tile.canvas.width = TILE_CELLS;
+    tile.canvas.height = TILE_CELLS;
+    const context = tile.canvas.getContext('2d');
+    const image = context.createImageData(TILE_CELLS, TILE_CELLS);
+    for (let row = 0; row < TILE_CELLS; row++) {
+      // Byte row 0 is the tile's south edge; canvas row 0 is its top.
+      const canvasRow = TILE_CELLS - 1 - row;
+      for (let col = 0; col < TILE_CELLS; col++) {
+        const [r, g, b] = occupancyColour(tile.bytes[row * TILE_CELLS + col]);
+        const o = 4 * (canvasRow * TILE_CELLS + col);
+        image.data[o] = r; image.data[o + 1] = g; image.data[o + 2] = b; image.data[o + 3] = 255;
+      }
+    }
+    context.putImageData(image, 0, 0);
+  }
+
+  cellAt(xMeters, yMeters) {
+    const cx = Math.floor(xMeters / this.resolution), cy = Math.floor(yMeters / this.resolution);
+    const tx = Math.floor(cx / TILE_CELLS), ty = Math.floor(cy / TILE_CELLS);
+    const tile = this.tiles.get(this.key(0, tx, ty));
+    if (!tile) return null;
+    const value = tile.bytes[(cy - ty * TILE_CELLS) * TILE_CELLS + (cx - tx * TILE_CELLS)];
+    return { cx, cy, value };
+  }
+}
