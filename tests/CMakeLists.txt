@@ -48,6 +48,8 @@ richmap_test(server_tests
   SOURCES
     server/api_test.cpp
     server/http_server_test.cpp
+    server/tile_protocol_test.cpp
+    server/protocol_doc_test.cpp
   LIBS richmap_server)
 
 richmap_test(cli_tests

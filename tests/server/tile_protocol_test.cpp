@@ -1,0 +1,132 @@
+#include "server/tiles/tile_protocol.h"
+
+#include <random>
+
+#include <catch2/catch.hpp>
+
+#include "server/live/viewer_queue.h"
+#include "server/tiles/tile_table.h"
+
+namespace richmap::server {
+namespace {
+
+TEST_CASE("Applying a tile's diff to the old version gives the new one byte for byte", "[server][protocol]") {
+  std::mt19937 rng(42);
+  for (int trial = 0; trial < 50; ++trial) {
+    TileBytes old_bytes, new_bytes;
+    for (auto& b : old_bytes) b = static_cast<std::uint8_t>(rng());
+    new_bytes = old_bytes;
+    const int changes = static_cast<int>(rng() % 500);
+    for (int i = 0; i < changes; ++i) new_bytes[rng() % kTileBytes] = static_cast<std::uint8_t>(rng());
+    const auto message = EncodeTileMessage(Layer::kOccupancy, trial, -trial, 10 + trial, 0.05f, new_bytes, &old_bytes, 9);
+    StatusOr<TileMessage> parsed = ParseTileMessage(message);
+    REQUIRE(parsed.ok());
+    CHECK_FALSE(parsed->keyframe);
+    CHECK(parsed->tile_x == trial);
+    CHECK(parsed->tile_y == -trial);
+    StatusOr<TileBytes> applied = ApplyTileMessage(*parsed, &old_bytes);
+    REQUIRE(applied.ok());
+    REQUIRE(*applied == new_bytes);
+    // A keyframe decodes without a base.
+    StatusOr<TileBytes> key = ApplyTileMessage(*ParseTileMessage(EncodeTileMessage(
+        Layer::kOccupancy, 0, 0, 1, 0.05f, new_bytes, nullptr, 0)), nullptr);
+    REQUIRE(key.ok());
+    REQUIRE(*key == new_bytes);
+  }
+}
+
+TEST_CASE("Corrupt tile messages are rejected, never a crash", "[server][protocol]") {
+  TileBytes bytes{};
+  auto message = EncodeTileMessage(Layer::kOccupancy, 1, 2, 3, 0.05f, bytes, nullptr, 0);
+  CHECK_FALSE(ParseTileMessage({1, 2, 3}).ok());
+  auto wrong_type = message;
+  wrong_type[0] = 9;
+  CHECK_FALSE(ParseTileMessage(wrong_type).ok());
+  auto truncated = message;
+  truncated.resize(truncated.size() - 3);
+  StatusOr<TileMessage> t = ParseTileMessage(truncated);
+  REQUIRE(t.ok());
+  CHECK_FALSE(ApplyTileMessage(*t, nullptr).ok());
+  StatusOr<TileMessage> diff = ParseTileMessage(EncodeTileMessage(Layer::kOccupancy, 1, 2, 3, 0.05f, bytes, &bytes, 2));
+  REQUIRE(diff.ok());
+  CHECK_FALSE(ApplyTileMessage(*diff, nullptr).ok());  // a diff needs its base
+}
+
+OccupancyGrid GridWithScan(double range) {
+  OccupancyGrid grid(0.05);
+  LaserScan scan;
+  scan.angle_increment_radians = 0.01;
+  scan.max_range_meters = 30;
+  scan.range_meters = {static_cast<float>(range)};
+  InsertScan(scan, Rigid2{}, {}, &grid);
+  return grid;
+}
+
+TEST_CASE("TileTable versions only the tiles a snapshot changed", "[server][protocol]") {
+  MapSnapshot first;
+  first.occupancy = GridWithScan(5.0);
+  TileTable table;
+  const auto changed = table.Update(first);
+  CHECK(changed.size() == 2);  // the beam crosses from tile (0,0) into (1,0)
+  MapSnapshot second = first;   // shares every tile
+  CHECK(table.Update(second).empty());
+  LaserScan scan;
+  scan.angle_increment_radians = 0.01;
+  scan.max_range_meters = 30;
+  scan.range_meters = {1.0f};
+  InsertScan(scan, Rigid2{0, 0, 0}, {}, &second.occupancy);  // touches tile (0,0) only
+  const auto again = table.Update(second);
+  REQUIRE(again.size() == 1);
+  CHECK(again[0].x == 0);
+  // A viewer holding the previous version gets a diff, a new viewer a keyframe; each is
+  // encoded once and shared by every viewer at the same base.
+  const TileKey tile = again[0];
+  Message keyframe = table.MessageFor(tile, 0);
+  CHECK((*keyframe)[2] == 1);
+  CHECK(table.MessageFor(tile, 0) == keyframe);
+  CHECK(table.Version(tile) == 3);  // versions 1 and 2 went to the first snapshot's two tiles
+  Message diff = table.MessageFor(tile, 1);
+  CHECK((*diff)[2] == 0);
+  CHECK(diff->size() < keyframe->size());
+}
+
+TEST_CASE("ViewerQueue: control first, latest pose and video only, tiles merged, resync on demand", "[server][protocol]") {
+  MapSnapshot snapshot;
+  snapshot.occupancy = GridWithScan(5.0);
+  TileTable table;
+  const auto keys = table.Update(snapshot);
+  ViewerQueue q;
+  for (int i = 0; i < 5; ++i) q.SetPose(MakeText("pose " + std::to_string(i)));
+  q.SetVideo(0, MakeText("frame 1"));
+  q.SetVideo(0, MakeText("frame 2"));
+  q.MarkTiles(keys);
+  q.MarkTiles(keys);  // merged
+  q.PushControl(MakeText("status"));
+  auto text = [](const std::optional<Outgoing>& o) { return std::string(o->bytes->begin(), o->bytes->end()); };
+  CHECK(text(q.Next(table)) == "status");
+  CHECK(text(q.Next(table)) == "pose 4");
+  CHECK(text(q.Next(table)) == "frame 2");
+  int tiles = 0;
+  while (auto o = q.Next(table)) {
+    CHECK(o->binary);
+    CHECK((*o->bytes)[2] == 1);  // first time: keyframes
+    ++tiles;
+  }
+  CHECK(tiles == static_cast<int>(keys.size()));
+  CHECK(q.dropped() == 5);  // four stale poses, one stale frame
+  // Nothing changed: marking again sends nothing.
+  q.MarkTiles(keys);
+  CHECK_FALSE(q.Next(table).has_value());
+  // The control FIFO is bounded: the oldest go.
+  for (std::size_t i = 0; i < ViewerQueue::kMaxControl + 10; ++i) q.PushControl(MakeText(std::to_string(i)));
+  CHECK(text(q.Next(table)) == "10");
+  // A resync drops the backlog for one notice and keyframes of everything.
+  q.Resync(table.Keys());
+  CHECK(text(q.Next(table)) == R"({"type":"resync"})");
+  int keyframes = 0;
+  while (auto o = q.Next(table)) keyframes += (*o->bytes)[2] == 1;
+  CHECK(keyframes == static_cast<int>(keys.size()));
+}
+
+}  // namespace
+}  // namespace richmap::server
