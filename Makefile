@@ -5,25 +5,32 @@ BUILD_TYPE ?= RelWithDebInfo
 JOBS ?= $(shell nproc)
 ARGS ?= --sim warehouse
 
-.PHONY: all deps configure build run test bench clean
+.PHONY: all deps deps-run compile build run test bench clean
 
 all: build
 
+# `make run` needs no browser; `make test` also installs Chromium and playwright-core.
 deps:
 	@bash scripts/install-deps.sh
+
+deps-run:
+	@RICHMAP_BROWSER_TESTS=0 bash scripts/install-deps.sh
 
 $(BUILD_DIR)/build.ninja:
 	cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE)
 
-configure: deps $(BUILD_DIR)/build.ninja
-
-build: configure
+compile: $(BUILD_DIR)/build.ninja
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
-run: build
+build: deps
+	@$(MAKE) --no-print-directory compile
+
+run: deps-run
+	@$(MAKE) --no-print-directory compile
 	$(BUILD_DIR)/richmap serve $(ARGS)
 
-test: build
+test: deps
+	@$(MAKE) --no-print-directory compile
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --timeout 600
 
 bench: build

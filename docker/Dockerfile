@@ -4,7 +4,7 @@ FROM debian:12
 RUN apt-get update -qq && apt-get install -y -qq --no-install-recommends make ca-certificates openssl && rm -rf /var/lib/apt/lists/*
 WORKDIR /opt/richmap
 COPY . .
-RUN bash scripts/install-deps.sh && make build BUILD_TYPE=Release && rm -rf /var/lib/apt/lists/*
+RUN RICHMAP_BROWSER_TESTS=0 bash scripts/install-deps.sh && make compile BUILD_TYPE=Release && rm -rf /var/lib/apt/lists/*
 EXPOSE 8080
 ENTRYPOINT ["/opt/richmap/build/richmap", "serve", "--webui", "/opt/richmap/webui"]
 CMD ["--sim", "warehouse", "--port", "8080"]

@@ -15,12 +15,31 @@ packages=(
   libssl-dev
   catch2                  # Debian 12 ships Catch2 2.13
 )
+# The console's browser tests: Debian's Chromium driven by playwright-core from npm.
+if [ "${RICHMAP_BROWSER_TESTS:-1}" = "1" ]; then
+  packages+=(chromium nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
+  # node and npm may come from outside Debian (nodesource, nvm); a working one is enough.
+  if [ "$p" = nodejs ] && command -v node >/dev/null; then continue; fi
+  if [ "$p" = npm ] && command -v npm >/dev/null; then continue; fi
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
+install_browser_test_modules() {
+  [ "${RICHMAP_BROWSER_TESTS:-1}" = "1" ] || return 0
+  local dir
+  dir="$(cd "$(dirname "$0")/.." && pwd)/tests/browser"
+  [ -d "$dir/node_modules/playwright-core" ] && return 0
+  echo "install-deps: npm ci in tests/browser" >&2
+  (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+}
+
+if [ ${#missing[@]} -eq 0 ]; then
+  install_browser_test_modules
+  exit 0
+fi
 
 echo "install-deps: installing ${missing[*]}" >&2
 sudo=""
@@ -31,3 +50,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 $sudo apt-get update -qq
 $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+install_browser_test_modules

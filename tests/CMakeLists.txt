@@ -81,3 +81,16 @@ add_test(NAME "richmap sim writes a log and truth"
 # mapping/ stays pure: no server, drivers, Beast/Asio, libpng or OpenCV I/O.
 add_test(NAME "mapping includes nothing forbidden"
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/forbidden_includes.cmake)
+
+# The console in headless Chromium (playwright-core from tests/browser/node_modules).
+find_program(NODE_EXECUTABLE node)
+if(NODE_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules/playwright-core AND EXISTS /usr/bin/chromium)
+  add_test(NAME "console in headless chromium (tablet viewport, touch)"
+    COMMAND ${NODE_EXECUTABLE} --test console.test.mjs
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+  set_tests_properties("console in headless chromium (tablet viewport, touch)" PROPERTIES
+    ENVIRONMENT "RICHMAP_BIN=$<TARGET_FILE:richmap>;RICHMAP_ARTIFACTS=${CMAKE_CURRENT_BINARY_DIR}/browser-artifacts"
+    TIMEOUT 300 RUN_SERIAL TRUE)
+else()
+  message(WARNING "browser tests disabled: need node, tests/browser/node_modules (npm ci) and /usr/bin/chromium")
+endif()

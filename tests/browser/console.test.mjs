@@ -1,0 +1,118 @@
+// The console in a real headless Chromium at a tablet viewport with touch, against a live
+// `richmap serve` on the simulator. Waits are on conditions in the page, never on time.
+// Screenshots are kept in $RICHMAP_ARTIFACTS (default: ./artifacts).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import { chromium } from 'playwright-core';
+
+const binary = process.env.RICHMAP_BIN || '../../build/richmap';
+const artifacts = process.env.RICHMAP_ARTIFACTS || 'artifacts';
+mkdirSync(artifacts, { recursive: true });
+
+// Starts the server (on `port`, 0 = any) and resolves with the port it printed.
+function startServer(port) {
+  const child = spawn(binary, ['serve', '--sim', 'warehouse', '--host', '127.0.0.1', '--port', String(port),
+    '--speed', '2'], { stdio: ['ignore', 'pipe', 'inherit'] });
+  return new Promise((resolve, reject) => {
+    let out = '';
+    child.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
+      if (m) resolve({ child, port: Number(m[1]) });
+    });
+    child.on('exit', (code) => reject(new Error(`richmap serve exited with ${code}: ${out}`)));
+  });
+}
+
+function stopServer(child) {
+  return new Promise((resolve) => {
+    child.removeAllListeners('exit');
+    child.on('exit', resolve);
+    child.kill('SIGTERM');
+  });
+}
+
+let server, browser, page;
+
+before(async () => {
+  server = await startServer(0);
+  browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+    args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+      '--disable-component-update', '--disable-sync'],
+  });
+  const context = await browser.newContext({ viewport: { width: 1024, height: 768 }, hasTouch: true, isMobile: true,
+    deviceScaleFactor: 1 });
+  page = await context.newPage();
+  await page.goto(`http://127.0.0.1:${server.port}/`);
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (server) await stopServer(server.child);
+});
+
+test('the page loads, connects, and map tiles appear', async () => {
+  await page.waitForFunction(() => document.getElementById('banner').classList.contains('online'));
+  await page.waitForFunction(() => window.richmap.tiles.tiles.size >= 4);
+  await page.screenshot({ path: `${artifacts}/01-loaded.png` });
+});
+
+test('tiles update and the robot moves', async () => {
+  const before = await page.evaluate(() => ({
+    pose: window.richmap.state.pose,
+    versions: [...window.richmap.tiles.tiles.values()].map((t) => t.version).reduce((a, b) => Math.max(a, b), 0),
+  }));
+  await page.waitForFunction((v) => [...window.richmap.tiles.tiles.values()].some((t) => t.version > v), before.versions);
+  await page.waitForFunction((p) => {
+    const q = window.richmap.state.pose;
+    return q && Math.hypot(q.x - p.x, q.y - p.y) > 0.3;
+  }, before.pose);
+  await page.screenshot({ path: `${artifacts}/02-moved.png` });
+});
+
+test('both camera feeds show frames', async () => {
+  await page.waitForFunction(() => Number(document.querySelector('#feed-visible img').dataset.frames || 0) >= 3);
+  await page.waitForFunction(() => Number(document.querySelector('#feed-thermal img').dataset.frames || 0) >= 3);
+  const sizes = await page.evaluate(() => [...document.querySelectorAll('.feed img')].map((i) => i.naturalWidth));
+  assert.deepEqual(sizes, [1280, 320]);
+});
+
+test('a layer toggles off and on', async () => {
+  await page.tap('#layers input[data-layer="occupancy"]');
+  assert.equal(await page.evaluate(() => window.richmap.view.layers.occupancy), false);
+  await page.screenshot({ path: `${artifacts}/03-layer-off.png` });
+  await page.tap('#layers input[data-layer="occupancy"]');
+  assert.equal(await page.evaluate(() => window.richmap.view.layers.occupancy), true);
+});
+
+test('pinch zoom with two fingers changes the scale', async () => {
+  const scale = await page.evaluate(() => window.richmap.view.scale);
+  const cdp = await page.context().newCDPSession(page);
+  const box = await page.locator('#map').boundingBox();
+  const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+  const touch = (type, d) => cdp.send('Input.dispatchTouchEvent', {
+    type,
+    touchPoints: type === 'touchEnd' ? [] : [{ x: cx - d, y: cy, id: 1 }, { x: cx + d, y: cy, id: 2 }],
+  });
+  await touch('touchStart', 40);
+  for (let d = 50; d <= 160; d += 10) await touch('touchMove', d);
+  await touch('touchEnd', 0);
+  const zoomed = await page.evaluate(() => window.richmap.view.scale);
+  assert.ok(zoomed > scale * 2, `scale ${scale} -> ${zoomed}`);
+  await page.screenshot({ path: `${artifacts}/04-pinched.png` });
+});
+
+test('after the server restarts the page reconnects and shows the map again', async () => {
+  const port = server.port;
+  await stopServer(server.child);
+  await page.waitForFunction(() => document.getElementById('banner').classList.contains('offline'));
+  await page.screenshot({ path: `${artifacts}/05-offline.png` });
+  server = await startServer(port);
+  await page.waitForFunction(() => document.getElementById('banner').classList.contains('online'), null, { timeout: 60000 });
+  // The new server's map starts over: its resync clears the old tiles and sends its own.
+  await page.waitForFunction(() => window.richmap.tiles.tiles.size >= 4, null, { timeout: 60000 });
+  await page.screenshot({ path: `${artifacts}/06-reconnected.png` });
+});
