@@ -84,7 +84,9 @@ add_test(NAME "mapping includes nothing forbidden"
 
 # The console in headless Chromium (playwright-core from tests/browser/node_modules).
 find_program(NODE_EXECUTABLE node)
-if(NODE_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules/playwright-core AND EXISTS /usr/bin/chromium)
+# Registered whenever node exists: `make test` installs Chromium and node_modules first, and the
+# test fails with a clear message if someone runs ctest without them.
+if(NODE_EXECUTABLE)
   add_test(NAME "console in headless chromium (tablet viewport, touch)"
     COMMAND ${NODE_EXECUTABLE} --test console.test.mjs
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/browser)
@@ -92,5 +94,5 @@ if(NODE_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/browser/node_modules/p
     ENVIRONMENT "RICHMAP_BIN=$<TARGET_FILE:richmap>;RICHMAP_ARTIFACTS=${CMAKE_CURRENT_BINARY_DIR}/browser-artifacts"
     TIMEOUT 300 RUN_SERIAL TRUE)
 else()
-  message(WARNING "browser tests disabled: need node, tests/browser/node_modules (npm ci) and /usr/bin/chromium")
+  message(WARNING "browser tests disabled: node is not installed (make test installs it)")
 endif()
