@@ -215,7 +215,7 @@ int RunServe(const std::vector<std::string>& args) {
     return R"({"type":"error","message":"unknown command"})";
   };
 
-  server::ApiRouter router(server::StaticFiles(flags.GetString("webui")), status_json);
+  server::ApiRouter router(server::StaticFiles(flags.GetString("webui")), status_json, [&mapper] { return mapper.Latest(); });
   server::HttpServer server(http, [&router](const server::HttpRequest& r) { return router.Handle(r); }, live);
 
   // Block the stop signals in every thread started from here on; the main thread waits

@@ -10,7 +10,7 @@ add_library(richmap_server STATIC
   live/viewer_queue.cpp
   video/video_frame.cpp
 )
-target_link_libraries(richmap_server PUBLIC richmap_mapping nlohmann_json::nlohmann_json Boost::headers ZLIB::ZLIB opencv_imgproc Threads::Threads)
+target_link_libraries(richmap_server PUBLIC richmap_mapping richmap_export nlohmann_json::nlohmann_json Boost::headers ZLIB::ZLIB opencv_imgproc Threads::Threads)
 
 add_library(richmap_export STATIC export/map_image.cpp)
 target_link_libraries(richmap_export PUBLIC richmap_mapping PNG::PNG)

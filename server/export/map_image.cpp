@@ -1,27 +1,31 @@
 #include "server/export/map_image.h"
 
-#include <cstdio>
 #include <fstream>
-#include <memory>
 
 #include <png.h>
 
 namespace richmap::server {
 
-Status WritePng(const std::string& path, int width, int height, int channels, const std::uint8_t* pixels) {
-  std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!file) return Status::Error(path + ": cannot write");
+StatusOr<std::vector<std::uint8_t>> EncodePng(int width, int height, int channels, const std::uint8_t* pixels) {
+  if (width <= 0 || height <= 0 || (channels != 1 && channels != 3)) return Status::Error("EncodePng: bad image");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (png == nullptr || info == nullptr) {
     png_destroy_write_struct(&png, &info);
-    return Status::Error(path + ": libpng init failed");
+    return Status::Error("EncodePng: libpng init failed");
   }
+  std::vector<std::uint8_t> out;
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    return Status::Error(path + ": libpng write failed");
+    return Status::Error("EncodePng: libpng failed");
   }
-  png_init_io(png, file.get());
+  png_set_write_fn(
+      png, &out,
+      [](png_structp p, png_bytep data, png_size_t n) {
+        auto* v = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(p));
+        v->insert(v->end(), data, data + n);
+      },
+      nullptr);
   png_set_IHDR(png, info, width, height, 8, channels == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
@@ -30,6 +34,16 @@ Status WritePng(const std::string& path, int width, int height, int channels, co
   }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
+  return out;
+}
+
+Status WritePng(const std::string& path, int width, int height, int channels, const std::uint8_t* pixels) {
+  StatusOr<std::vector<std::uint8_t>> png = EncodePng(width, height, channels, pixels);
+  if (!png.ok()) return png.status().WithContext(path + ": ");
+  std::ofstream out(path, std::ios::binary);
+  if (!out) return Status::Error(path + ": cannot write");
+  out.write(reinterpret_cast<const char*>(png->data()), static_cast<std::streamsize>(png->size()));
+  if (!out) return Status::Error(path + ": write failed");
   return Status::Ok();
 }
 

@@ -1,5 +1,7 @@
 #include "server/http/api.h"
 
+#include "server/export/map_image.h"
+
 namespace richmap::server {
 
 HttpResponse ApiRouter::Handle(const HttpRequest& request) const {
@@ -16,7 +18,64 @@ HttpResponse ApiRouter::Handle(const HttpRequest& request) const {
     r.headers.emplace_back("Cache-Control", "no-store");
     return r;
   }
+  if (path == "/api/v1/map" || path.rfind("/api/v1/map/", 0) == 0 || path == "/api/v1/trajectory") {
+    if (request.method != "GET") return JsonError(405, "GET only");
+    const bool export_request = path != "/api/v1/map" && path != "/api/v1/trajectory";
+    if (!Authorize(request, export_request ? Role::kCommander : Role::kViewer)) return JsonError(403, "forbidden");
+    SnapshotPtr snapshot = snapshot_ ? snapshot_() : nullptr;
+    if (!snapshot) return JsonError(503, "no map yet");
+    return MapRequest(path, *snapshot);
+  }
   return JsonError(404, "no such API endpoint: " + path);
+}
+
+HttpResponse ApiRouter::MapRequest(const std::string& path, const MapSnapshot& snapshot) const {
+  constexpr std::uint8_t kUnknownGrey = 205;  // map_server's unknown
+  if (path == "/api/v1/trajectory") {
+    nlohmann::json poses = nlohmann::json::array();
+    for (const auto& p : snapshot.path_meters) poses.push_back({p.x(), p.y()});
+    HttpResponse r;
+    r.body = nlohmann::json{{"frame", "map"}, {"units", "meters"}, {"version", snapshot.version}, {"poses", poses}}.dump();
+    return r;
+  }
+  const GridImage image = RenderOccupancy(snapshot.occupancy, kUnknownGrey);
+  const GridGeometry& g = image.geometry;
+  if (path == "/api/v1/map") {
+    HttpResponse r;
+    r.body = nlohmann::json{{"version", snapshot.version},
+                            {"stamp_seconds", snapshot.stamp_seconds},
+                            {"resolution_meters", g.resolution_meters},
+                            {"origin_meters", {g.origin_x_meters, g.origin_y_meters}},
+                            {"width_cells", g.width_cells},
+                            {"height_cells", g.height_cells},
+                            {"layers", {"occupancy"}}}
+                 .dump();
+    return r;
+  }
+  if (g.width_cells == 0) return JsonError(503, "the map is empty");
+  HttpResponse r;
+  r.headers.emplace_back("Content-Disposition", "inline");
+  if (path == "/api/v1/map/occupancy.png") {
+    StatusOr<std::vector<std::uint8_t>> png = EncodePng(g.width_cells, g.height_cells, 1, image.pixels.data());
+    if (!png.ok()) return JsonError(500, png.status().message());
+    r.content_type = "image/png";
+    r.body.assign(png->begin(), png->end());
+  } else if (path == "/api/v1/map/occupancy.pgm") {
+    r.content_type = "image/x-portable-graymap";
+    r.body = "P5\n" + std::to_string(g.width_cells) + " " + std::to_string(g.height_cells) + "\n255\n";
+    r.body.append(image.pixels.begin(), image.pixels.end());
+  } else if (path == "/api/v1/map/occupancy.yaml") {
+    r.content_type = "text/yaml";
+    r.body = "image: occupancy.pgm\nresolution: " + std::to_string(g.resolution_meters) + "\norigin: [" +
+             std::to_string(g.origin_x_meters) + ", " + std::to_string(g.origin_y_meters) +
+             ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+  } else {
+    return JsonError(404, "no such map file: " + path);
+  }
+  // The scale travels with the picture so a plan printed from it stays to scale.
+  r.headers.emplace_back("X-Map-Resolution-Meters", std::to_string(g.resolution_meters));
+  r.headers.emplace_back("X-Map-Origin-Meters", std::to_string(g.origin_x_meters) + "," + std::to_string(g.origin_y_meters));
+  return r;
 }
 
 }  // namespace richmap::server

@@ -1,6 +1,8 @@
 #pragma once
 // ApiRouter: routes /api/v1/* to their handlers and everything else to the console's
-// static files. Every request passes through Authorize() first — the one place the
+// static files. Endpoints: status; map (metadata); map/occupancy.png (to-scale plan, north
+// up, one pixel a cell); map/occupancy.pgm and map/occupancy.yaml (ROS map_server);
+// trajectory. Every request passes through Authorize() first — the one place the
 // security work will check roles (commander: drive, reset, export; viewer: read-only).
 
 #include <functional>
@@ -10,6 +12,7 @@
 
 #include "server/http/http_types.h"
 #include "server/http/static_files.h"
+#include "server/live/map_snapshot.h"
 
 namespace richmap::server {
 
@@ -19,16 +22,22 @@ class ApiRouter {
  public:
   using JsonProvider = std::function<nlohmann::json()>;
 
-  ApiRouter(StaticFiles static_files, JsonProvider status) : static_files_(std::move(static_files)), status_(std::move(status)) {}
+  using SnapshotProvider = std::function<SnapshotPtr()>;
+
+  ApiRouter(StaticFiles static_files, JsonProvider status, SnapshotProvider snapshot = nullptr)
+      : static_files_(std::move(static_files)), status_(std::move(status)), snapshot_(std::move(snapshot)) {}
 
   HttpResponse Handle(const HttpRequest& request) const;
 
  private:
-  // Until authentication lands every client is a viewer; nothing here needs more yet.
-  bool Authorize(const HttpRequest& request, Role needed) const { return needed == Role::kViewer; }
+  // No authentication yet: every client may do everything. The security work replaces this
+  // one function; every handler already states the role it needs.
+  bool Authorize(const HttpRequest& request, Role needed) const { return true; }
+  HttpResponse MapRequest(const std::string& path, const MapSnapshot& snapshot) const;
 
   StaticFiles static_files_;
   JsonProvider status_;
+  SnapshotProvider snapshot_;
 };
 
 }  // namespace richmap::server

@@ -34,3 +34,46 @@ TEST_CASE("ApiRouter serves status JSON, static files, and refuses traversal", "
 
 }  // namespace
 }  // namespace richmap::server
+
+namespace richmap::server {
+namespace {
+
+TEST_CASE("The map endpoints export the snapshot to scale, and refuse before there is a map", "[server]") {
+  testing::TempDir dir;
+  SnapshotPtr current;
+  ApiRouter router(StaticFiles(dir.File("")), [] { return nlohmann::json::object(); }, [&] { return current; });
+  CHECK(router.Handle({"GET", "/api/v1/map", ""}).status == 503);
+
+  auto snapshot = std::make_shared<MapSnapshot>();
+  LaserScan scan;
+  scan.angle_min_radians = -1.0;
+  scan.angle_increment_radians = 0.01;
+  scan.max_range_meters = 30.0;
+  scan.range_meters.assign(200, 3.0f);
+  InsertScan(scan, Rigid2{}, {}, &snapshot->occupancy);
+  snapshot->version = 4;
+  snapshot->path_meters = {{0, 0}, {0.5, 0.1}};
+  current = snapshot;
+
+  const HttpResponse meta = router.Handle({"GET", "/api/v1/map", ""});
+  REQUIRE(meta.status == 200);
+  const auto j = nlohmann::json::parse(meta.body);
+  CHECK(j["version"] == 4);
+  CHECK(j["resolution_meters"] == Approx(0.05));
+  CHECK(j["width_cells"].get<int>() % 64 == 0);
+
+  const HttpResponse png = router.Handle({"GET", "/api/v1/map/occupancy.png", ""});
+  REQUIRE(png.status == 200);
+  CHECK(png.content_type == "image/png");
+  CHECK(png.body.substr(1, 3) == "PNG");
+  const HttpResponse pgm = router.Handle({"GET", "/api/v1/map/occupancy.pgm", ""});
+  CHECK(pgm.body.substr(0, 2) == "P5");
+  CHECK_THAT(router.Handle({"GET", "/api/v1/map/occupancy.yaml", ""}).body, Catch::Contains("resolution: 0.05"));
+  const auto trajectory = nlohmann::json::parse(router.Handle({"GET", "/api/v1/trajectory", ""}).body);
+  CHECK(trajectory["poses"].size() == 2);
+  CHECK(router.Handle({"GET", "/api/v1/map/secrets.txt", ""}).status == 404);
+  CHECK(router.Handle({"POST", "/api/v1/map", ""}).status == 405);
+}
+
+}  // namespace
+}  // namespace richmap::server
