@@ -185,7 +185,8 @@ int RunServe(const std::vector<std::string>& args) {
                           {"theta", pose.theta_radians}}
         .dump();
   };
-  live.status_json = [&] {
+  // The status with the mapper's state and the path: for the WebSocket and for REST alike.
+  auto full_status = [&] {
     nlohmann::json j = status_json();
     j["type"] = "status";
     if (server::SnapshotPtr snap = mapper.Latest()) {
@@ -198,8 +199,9 @@ int RunServe(const std::vector<std::string>& args) {
                      {"neff", snap->neff}, {"dropped", mapper.dropped()}, {"map_version", snap->version}};
       j["path"] = path;
     }
-    return j.dump();
+    return j;
   };
+  live.status_json = [&] { return full_status().dump(); };
   live.command = [&](const std::string& text) -> std::string {
     nlohmann::json c = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (!c.is_object() || !c.contains("type") || !c["type"].is_string()) {
@@ -215,7 +217,7 @@ int RunServe(const std::vector<std::string>& args) {
     return R"({"type":"error","message":"unknown command"})";
   };
 
-  server::ApiRouter router(server::StaticFiles(flags.GetString("webui")), status_json, [&mapper] { return mapper.Latest(); });
+  server::ApiRouter router(server::StaticFiles(flags.GetString("webui")), full_status, [&mapper] { return mapper.Latest(); });
   server::HttpServer server(http, [&router](const server::HttpRequest& r) { return router.Handle(r); }, live);
 
   // Block the stop signals in every thread started from here on; the main thread waits

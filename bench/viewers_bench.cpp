@@ -1,0 +1,185 @@
+// Load test on loopback: starts `richmap serve` on the simulated warehouse, connects N
+// WebSocket viewers that read everything, and after T seconds prints the server's CPU and
+// memory, what each viewer received (tiles, poses, both camera feeds) against what the
+// cameras produced, and whether the mapper kept real time (its queue dropped nothing).
+// Usage: viewers_bench RICHMAP_BINARY [viewers=50] [seconds=30]
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <boost/asio.hpp>
+#include <boost/beast.hpp>
+#include <nlohmann/json.hpp>
+
+namespace asio = boost::asio;
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+using tcp = asio::ip::tcp;
+
+extern char** environ;
+
+struct Counts {
+  std::atomic<std::uint64_t> tiles{0}, tile_bytes{0}, poses{0}, status{0}, visible{0}, thermal{0}, bytes{0};
+};
+
+class Viewer : public std::enable_shared_from_this<Viewer> {
+ public:
+  Viewer(asio::io_context& io, int port, Counts& counts) : ws_(io), port_(port), counts_(counts) {}
+  void Start() {
+    beast::get_lowest_layer(ws_).async_connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port_),
+                                               [self = shared_from_this()](beast::error_code ec) {
+                                                 if (ec) return;
+                                                 self->ws_.async_handshake("127.0.0.1", "/ws", [self](beast::error_code ec) {
+                                                   if (!ec) self->Read();
+                                                 });
+                                               });
+  }
+  void Close() {
+    beast::error_code ignored;
+    beast::get_lowest_layer(ws_).socket().close(ignored);
+  }
+
+ private:
+  void Read() {
+    ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+      if (ec) return;
+      const auto* data = static_cast<const std::uint8_t*>(self->buffer_.data().data());
+      self->counts_.bytes += n;
+      if (!self->ws_.got_text() && n > 2) {
+        if (data[0] == 1) {
+          ++self->counts_.tiles;
+          self->counts_.tile_bytes += n;
+        }
+        if (data[0] == 2) (data[1] == 0 ? self->counts_.visible : self->counts_.thermal)++;
+      } else if (n > 12) {
+        const std::string text(reinterpret_cast<const char*>(data), std::min<std::size_t>(n, 200));
+        if (text.find("\"pose\"") != std::string::npos) ++self->counts_.poses;
+        if (text.find("\"status\"") != std::string::npos) ++self->counts_.status;
+      }
+      self->buffer_.consume(n);
+      self->Read();
+    });
+  }
+  websocket::stream<beast::tcp_stream> ws_;
+  beast::flat_buffer buffer_;
+  int port_;
+  Counts& counts_;
+};
+
+std::string HttpGet(int port, const std::string& target) {
+  asio::io_context io;
+  tcp::socket s(io);
+  s.connect(tcp::endpoint(asio::ip::make_address("127.0.0.1"), port));
+  const std::string request = "GET " + target + " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n";
+  asio::write(s, asio::buffer(request));
+  std::string response;
+  beast::error_code ec;
+  char buffer[65536];
+  while (true) {
+    const std::size_t n = s.read_some(asio::buffer(buffer), ec);
+    if (ec) break;
+    response.append(buffer, n);
+  }
+  return response.substr(response.find("\r\n\r\n") + 4);
+}
+
+// CPU seconds (user + system) and resident MB of a process.
+std::pair<double, double> ProcessUsage(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  std::getline(stat, line);
+  std::istringstream fields(line.substr(line.rfind(')') + 2));
+  std::vector<std::string> f((std::istream_iterator<std::string>(fields)), std::istream_iterator<std::string>());
+  const double ticks = static_cast<double>(sysconf(_SC_CLK_TCK));
+  const double cpu = (std::stod(f[11]) + std::stod(f[12])) / ticks;
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  double rss_mb = 0;
+  while (std::getline(status, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) rss_mb = std::stod(line.substr(6)) / 1024.0;
+  }
+  return {cpu, rss_mb};
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: viewers_bench RICHMAP_BINARY [viewers=50] [seconds=30]\n";
+    return 2;
+  }
+  const int viewers = argc > 2 ? std::atoi(argv[2]) : 50;
+  const double seconds = argc > 3 ? std::atof(argv[3]) : 30.0;
+
+  int out[2];
+  if (pipe(out) != 0) return 1;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
+  std::vector<std::string> args = {argv[1], "serve", "--sim", "warehouse", "--host", "127.0.0.1", "--port", "0"};
+  std::vector<char*> cargs;
+  for (auto& a : args) cargs.push_back(a.data());
+  cargs.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawn(&pid, argv[1], &actions, nullptr, cargs.data(), environ) != 0) {
+    std::cerr << "cannot start " << argv[1] << "\n";
+    return 1;
+  }
+  close(out[1]);
+  std::string printed;
+  std::smatch match;
+  char c;
+  while (read(out[0], &c, 1) == 1) {
+    printed += c;
+    if (c == '\n' && std::regex_search(printed, match, std::regex(R"(127\.0\.0\.1:(\d+)/)"))) break;
+  }
+  const int port = std::stoi(match[1].str());
+
+  asio::io_context io;
+  Counts counts;
+  std::vector<std::shared_ptr<Viewer>> all;
+  for (int i = 0; i < viewers; ++i) {
+    all.push_back(std::make_shared<Viewer>(io, port, counts));
+    all.back()->Start();
+  }
+  std::thread client([&] { io.run(); });
+  const auto [cpu0, rss0] = ProcessUsage(pid);
+  const auto start = std::chrono::steady_clock::now();
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));  // a bench measures time; no test waits like this
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto [cpu1, rss1] = ProcessUsage(pid);
+  const auto status = nlohmann::json::parse(HttpGet(port, "/api/v1/status"));
+  io.stop();
+  client.join();
+  kill(pid, SIGTERM);
+  waitpid(pid, nullptr, 0);
+
+  const double camera_frames = status["sensors"]["front_camera"]["messages"].get<double>();
+  const double thermal_frames = status["sensors"]["thermal"]["messages"].get<double>();
+  std::printf("%d viewers for %.1f s on loopback; server CPU %.0f %% of one core, RSS %.0f MB (%.0f MB at start)\n",
+              viewers, wall, 100.0 * (cpu1 - cpu0) / wall, rss1, rss0);
+  std::printf("per viewer: %.0f tile messages (%.0f KB), %.1f poses/s, visible %.1f fps, thermal %.1f fps, %.1f MB/s\n",
+              counts.tiles / static_cast<double>(viewers), counts.tile_bytes / 1e3 / viewers,
+              counts.poses / wall / viewers, counts.visible / wall / viewers, counts.thermal / wall / viewers,
+              counts.bytes / 1e6 / wall / viewers);
+  std::printf("cameras produced %.0f visible and %.0f thermal frames since start: viewers got %.0f %% and %.0f %% "
+              "(the rest replaced by newer frames in their queues)\n",
+              camera_frames, thermal_frames, 100.0 * counts.visible / viewers / camera_frames,
+              100.0 * counts.thermal / viewers / thermal_frames);
+  std::printf("simulated %.1f s in %.1f s since start; mapper processed %d of %d scans, dropped %d\n",
+              status["simulator"]["time_seconds"].get<double>(), wall, status.value("mapper", nlohmann::json::object()).value("processed", 0),
+              status.value("mapper", nlohmann::json::object()).value("scans", 0),
+              status.value("mapper", nlohmann::json::object()).value("dropped", 0));
+  return 0;
+}
