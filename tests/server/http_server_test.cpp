@@ -7,6 +7,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cstring>
+
 #include <catch2/catch.hpp>
 
 namespace richmap::server {
@@ -72,6 +74,106 @@ TEST_CASE("HttpServer answers on loopback, limits request size, and survives gar
   const Status s = second.Start();
   REQUIRE_FALSE(s.ok());
   CHECK_THAT(s.message(), Catch::Contains(std::to_string(server.port())));
+  server.Stop();
+}
+
+}  // namespace
+}  // namespace richmap::server
+
+namespace richmap::server {
+namespace {
+
+int Connect(int port) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) != 0) {
+    close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+// Reads until the peer closes; returns everything read (bounded).
+std::string ReadUntilClosed(int fd) {
+  std::string all;
+  char buffer[4096];
+  while (all.size() < (1u << 20)) {
+    const ssize_t n = recv(fd, buffer, sizeof(buffer), 0);
+    if (n <= 0) break;
+    all.append(buffer, static_cast<std::size_t>(n));
+  }
+  return all;
+}
+
+const char* kUpgrade =
+    "GET /ws HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+    "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n";
+
+TEST_CASE("Hostile clients are closed: a huge WebSocket message, garbage frames, a slowloris, 1000 connections",
+          "[server][hostile]") {
+  HttpServerOptions options;
+  options.address = "127.0.0.1";
+  options.port = 0;
+  options.request_timeout_seconds = 1;
+  options.max_connections = 64;
+  LiveSources live;
+  live.status_json = [] { return std::string(R"({"type":"status"})"); };
+  HttpServer server(options, [](const HttpRequest&) { return HttpResponse{200, "text/plain", "ok", {}}; }, live);
+  REQUIRE(server.Start().ok());
+
+  SECTION("a message over the limit closes the WebSocket") {
+    const int fd = Connect(server.port());
+    REQUIRE(fd >= 0);
+    send(fd, kUpgrade, std::strlen(kUpgrade), MSG_NOSIGNAL);
+    char buffer[512];
+    const ssize_t n = recv(fd, buffer, sizeof(buffer), 0);
+    REQUIRE(n > 0);
+    CHECK(std::string(buffer, static_cast<std::size_t>(n)).rfind("HTTP/1.1 101", 0) == 0);
+    // A masked binary frame announcing 10 MB.
+    std::string frame = {'\x82', '\xff'};
+    const std::uint64_t length = 10u << 20;
+    for (int i = 7; i >= 0; --i) frame.push_back(static_cast<char>((length >> (8 * i)) & 0xff));
+    frame += std::string("\x01\x02\x03\x04", 4) + std::string(70000, 'x');
+    send(fd, frame.data(), frame.size(), MSG_NOSIGNAL);
+    ReadUntilClosed(fd);  // returns only once the server closed
+    close(fd);
+  }
+
+  SECTION("garbage after the handshake closes the WebSocket") {
+    const int fd = Connect(server.port());
+    REQUIRE(fd >= 0);
+    send(fd, kUpgrade, std::strlen(kUpgrade), MSG_NOSIGNAL);
+    const std::string garbage(4000, '\xee');
+    send(fd, garbage.data(), garbage.size(), MSG_NOSIGNAL);
+    ReadUntilClosed(fd);
+    close(fd);
+  }
+
+  SECTION("a slowloris that never finishes its request is dropped at the request timeout") {
+    const int fd = Connect(server.port());
+    REQUIRE(fd >= 0);
+    send(fd, "GET / HTTP/1.1\r\nX-Slow: ", 24, MSG_NOSIGNAL);
+    CHECK(ReadUntilClosed(fd).empty());
+    close(fd);
+  }
+
+  SECTION("1000 connections: past the cap they are refused, idle ones time out, and the server still answers") {
+    std::vector<int> fds;
+    for (int i = 0; i < 1000; ++i) {
+      const int fd = Connect(server.port());
+      if (fd >= 0) fds.push_back(fd);
+    }
+    CHECK(fds.size() > 900);  // the kernel's backlog takes them; the server decides
+    // Every one is closed by the server: at once past the cap of 64, or at the request timeout.
+    for (int fd : fds) {
+      CHECK(ReadUntilClosed(fd).empty());
+      close(fd);
+    }
+    CHECK(Exchange(server.port(), "GET / HTTP/1.1\r\nConnection: close\r\n\r\n").rfind("HTTP/1.1 200", 0) == 0);
+  }
   server.Stop();
 }
 
