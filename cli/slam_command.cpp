@@ -1,13 +1,17 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/file_text.h"
 #include "cli/flags.h"
+#include "mapping/evaluation/trajectory_metrics.h"
 #include "drivers/replay/carmen_reader.h"
 #include "mapping/slam/rbpf_slam.h"
 #include "runtime/thread_pool.h"
@@ -30,6 +34,33 @@ double PeakMemoryMegabytes() {
   return usage.ru_maxrss / 1024.0;
 }
 
+// The map in grey, the estimate in blue and the reference (aligned to the estimate by the
+// SE(2) transform that fits them best) in red.
+Status WriteTrajectoryPlot(const GridImage& image, const std::vector<StampedPose>& estimate,
+                           const std::vector<StampedPose>& reference, const std::string& path) {
+  const GridGeometry& g = image.geometry;
+  if (g.width_cells == 0) return Status::Error("plot: the map is empty");
+  cv::Mat grey(g.height_cells, g.width_cells, CV_8U, const_cast<std::uint8_t*>(image.pixels.data()));
+  cv::Mat plot;
+  cv::cvtColor(grey, plot, cv::COLOR_GRAY2RGB);
+  auto pixel = [&](const Eigen::Vector2d& p) {
+    return cv::Point(static_cast<int>((p.x() - g.origin_x_meters) / g.resolution_meters),
+                     g.height_cells - 1 - static_cast<int>((p.y() - g.origin_y_meters) / g.resolution_meters));
+  };
+  auto draw = [&](const std::vector<StampedPose>& poses, const Rigid2& transform, const cv::Scalar& rgb) {
+    for (std::size_t i = 1; i < poses.size(); ++i) {
+      cv::line(plot, pixel(transform * poses[i - 1].pose.translation()), pixel(transform * poses[i].pose.translation()), rgb, 2,
+               cv::LINE_AA);
+    }
+  };
+  if (!reference.empty()) {
+    const AbsoluteResult fit = EvaluateAbsolute(reference, estimate, 0.1);
+    draw(reference, fit.truth_from_estimate, cv::Scalar(220, 30, 30));
+  }
+  draw(estimate, Rigid2{}, cv::Scalar(30, 90, 230));
+  return server::WritePng(path, plot.cols, plot.rows, 3, plot.data);
+}
+
 }  // namespace
 
 int RunSlam(const std::vector<std::string>& args) {
@@ -47,6 +78,8 @@ int RunSlam(const std::vector<std::string>& args) {
   flags.Double("max-range", 30.0, "beams are used up to this range (m)");
   flags.String("out-trajectory", "", "write the trajectory here (t x y theta per line)");
   flags.String("out-map", "", "write PREFIX.pgm, PREFIX.yaml, PREFIX.png");
+  flags.String("plot", "", "write a PNG of the trajectory (blue) over the map");
+  flags.String("reference", "", "with --plot: a reference trajectory (t x y theta) drawn in red, SE(2)-aligned");
   if (Status s = flags.Parse(args); !s.ok()) {
     std::cerr << s.message() << "\n";
     return 2;
@@ -137,6 +170,30 @@ int RunSlam(const std::vector<std::string>& args) {
   if (!flags.GetString("out-map").empty()) {
     const GridImage image = RenderOccupancy(slam.particle(slam.best_particle()).grid, 205);
     if (Status s = server::WriteOccupancyMap(image, flags.GetString("out-map")); !s.ok()) {
+      std::cerr << "slam: " << s.message() << "\n";
+      return 1;
+    }
+  }
+  if (!flags.GetString("plot").empty()) {
+    std::vector<StampedPose> estimate;
+    for (const PendingPose& p : pending) {
+      if (p.node_index >= 0 && p.node_index < static_cast<int>(nodes.size())) {
+        estimate.push_back({p.stamp_seconds, nodes[p.node_index] * p.node_from_robot});
+      }
+    }
+    std::vector<StampedPose> reference;
+    if (!flags.GetString("reference").empty()) {
+      StatusOr<std::string> text = ReadTextFile(flags.GetString("reference"));
+      StatusOr<std::vector<StampedPose>> parsed =
+          text.ok() ? ParseTrajectory(*text, flags.GetString("reference")) : StatusOr<std::vector<StampedPose>>(text.status());
+      if (!parsed.ok()) {
+        std::cerr << "slam: " << parsed.status().message() << "\n";
+        return 1;
+      }
+      reference = std::move(parsed).value();
+    }
+    const GridImage image = RenderOccupancy(slam.particle(slam.best_particle()).grid, 205);
+    if (Status s = WriteTrajectoryPlot(image, estimate, reference, flags.GetString("plot")); !s.ok()) {
       std::cerr << "slam: " << s.message() << "\n";
       return 1;
     }
