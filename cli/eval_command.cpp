@@ -24,14 +24,7 @@ int RunEval(const std::vector<std::string>& args) {
   flags.String("relations", "", "ground-truth relations, t1 t2 x y z roll pitch yaw per line");
   flags.Double("max-dt", 0.1, "largest stamp difference between a relation's end and a pose (s)");
   flags.String("truth", "", "true trajectory (t x y theta) for the absolute trajectory error");
-  if (Status s = flags.Parse(args); !s.ok()) {
-    std::cerr << s.message() << "\n";
-    return 2;
-  }
-  if (flags.help_requested()) {
-    std::cout << flags.Usage();
-    return 0;
-  }
+  if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
   if (flags.GetString("relations").empty() && flags.GetString("truth").empty()) {
     std::cerr << "eval: give --relations, --truth or both\n";
     return 2;
@@ -45,9 +38,7 @@ int RunEval(const std::vector<std::string>& args) {
     std::cerr << "eval: " << s.message() << "\n";
     return 1;
   };
-  StatusOr<std::string> text = ReadTextFile(flags.GetString("trajectory"));
-  if (!text.ok()) return fail(text.status());
-  StatusOr<std::vector<StampedPose>> trajectory = ParseTrajectory(*text, flags.GetString("trajectory"));
+  StatusOr<std::vector<StampedPose>> trajectory = LoadTrajectoryFile(flags.GetString("trajectory"));
   if (!trajectory.ok()) return fail(trajectory.status());
 
   nlohmann::json out = {{"trajectory", flags.GetString("trajectory")}, {"poses", trajectory->size()}, {"max_dt_seconds", max_dt}};
@@ -64,9 +55,7 @@ int RunEval(const std::vector<std::string>& args) {
                         {"rotation_degrees", ToJson(r.rotation_degrees)}};
   }
   if (!flags.GetString("truth").empty()) {
-    StatusOr<std::string> ttext = ReadTextFile(flags.GetString("truth"));
-    if (!ttext.ok()) return fail(ttext.status());
-    StatusOr<std::vector<StampedPose>> truth = ParseTrajectory(*ttext, flags.GetString("truth"));
+    StatusOr<std::vector<StampedPose>> truth = LoadTrajectoryFile(flags.GetString("truth"));
     if (!truth.ok()) return fail(truth.status());
     const AbsoluteResult a = EvaluateAbsolute(*trajectory, *truth, max_dt);
     out["absolute"] = {{"file", flags.GetString("truth")},

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mapping/common/status.h"
+#include "mapping/evaluation/trajectory_metrics.h"
 
 namespace richmap::cli {
 
@@ -16,6 +17,13 @@ inline StatusOr<std::string> ReadTextFile(const std::string& path) {
   text << in.rdbuf();
   if (in.bad()) return Status::Error(path + ": read failed");
   return text.str();
+}
+
+// A `t x y theta` trajectory file; errors name the file and line.
+inline StatusOr<std::vector<StampedPose>> LoadTrajectoryFile(const std::string& path) {
+  StatusOr<std::string> text = ReadTextFile(path);
+  if (!text.ok()) return text.status();
+  return ParseTrajectory(*text, path);
 }
 
 }  // namespace richmap::cli

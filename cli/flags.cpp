@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -77,6 +78,18 @@ Status Flags::Parse(const std::vector<std::string>& args) {
     if (f.required && !f.given) return Status::Error(command_ + ": --" + name + " is required (see --help)");
   }
   return Status::Ok();
+}
+
+std::optional<int> Flags::ParseForCommand(const std::vector<std::string>& args) {
+  if (Status s = Parse(args); !s.ok()) {
+    std::cerr << s.message() << "\n";
+    return 2;
+  }
+  if (help_requested_) {
+    std::cout << Usage();
+    return 0;
+  }
+  return std::nullopt;
 }
 
 std::string Flags::Usage() const {

@@ -24,6 +24,10 @@ class Flags {
   Status Parse(const std::vector<std::string>& args);
 
   bool help_requested() const { return help_requested_; }
+
+  // For a subcommand's start: parses, prints the error (stderr) or the usage (--help, stdout),
+  // and returns the exit status to end with (2 or 0), or nullopt to go on.
+  std::optional<int> ParseForCommand(const std::vector<std::string>& args);
   std::string Usage() const;
 
   std::string GetString(const std::string& name) const;

@@ -72,14 +72,7 @@ int RunServe(const std::vector<std::string>& args) {
   flags.Double("tile-rate", 5.0, "map tile updates per second to each viewer (coalesced)");
   flags.Double("thermal-min", 0.0, "thermal feed palette: C at the cold end");
   flags.Double("thermal-max", 150.0, "thermal feed palette: C at the hot end");
-  if (Status s = flags.Parse(args); !s.ok()) {
-    std::cerr << s.message() << "\n";
-    return 2;
-  }
-  if (flags.help_requested()) {
-    std::cout << flags.Usage();
-    return 0;
-  }
+  if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
   if (flags.WasGiven("sim") && flags.WasGiven("replay")) {
     std::cerr << "serve: give --sim or --replay, not both\n";
     return 2;

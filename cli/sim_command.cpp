@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/file_text.h"
 #include "cli/flags.h"
 #include "drivers/replay/carmen_format.h"
 #include "drivers/simulator/simulator.h"
@@ -10,11 +11,9 @@ namespace richmap::cli {
 
 StatusOr<sim::SimulatorOptions> LoadSimulatorOptions(const std::string& config_path) {
   if (config_path.empty()) return sim::SimulatorOptions();
-  std::ifstream in(config_path, std::ios::binary);
-  if (!in) return Status::Error(config_path + ": cannot open config file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return sim::ParseSimulatorOptionsJson(text.str(), config_path);
+  StatusOr<std::string> text = ReadTextFile(config_path);
+  if (!text.ok()) return text.status();
+  return sim::ParseSimulatorOptionsJson(*text, config_path);
 }
 
 int RunSim(const std::vector<std::string>& args) {
@@ -29,14 +28,7 @@ int RunSim(const std::vector<std::string>& args) {
   flags.String("out-truth", "", "ground-truth trajectory to write (t x y theta per line)");
   flags.String("config", "", "simulator options JSON (see config/simulator.json)");
   flags.Bool("no-odometry", "the robot has no wheel odometry: no ODOM lines, poses in laser lines zeroed");
-  if (Status s = flags.Parse(args); !s.ok()) {
-    std::cerr << s.message() << "\n";
-    return 2;
-  }
-  if (flags.help_requested()) {
-    std::cout << flags.Usage();
-    return 0;
-  }
+  if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
   const double duration = flags.GetDouble("duration");
   if (!(duration > 0.0 && duration <= 1e6)) {
     std::cerr << "sim: --duration must be in (0, 1e6] seconds\n";

@@ -80,14 +80,7 @@ int RunSlam(const std::vector<std::string>& args) {
   flags.String("out-map", "", "write PREFIX.pgm, PREFIX.yaml, PREFIX.png");
   flags.String("plot", "", "write a PNG of the trajectory (blue) over the map");
   flags.String("reference", "", "with --plot: a reference trajectory (t x y theta) drawn in red, SE(2)-aligned");
-  if (Status s = flags.Parse(args); !s.ok()) {
-    std::cerr << s.message() << "\n";
-    return 2;
-  }
-  if (flags.help_requested()) {
-    std::cout << flags.Usage();
-    return 0;
-  }
+  if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
   SlamOptions options;
   options.particles = static_cast<int>(flags.GetInt("particles"));
   options.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
@@ -183,9 +176,7 @@ int RunSlam(const std::vector<std::string>& args) {
     }
     std::vector<StampedPose> reference;
     if (!flags.GetString("reference").empty()) {
-      StatusOr<std::string> text = ReadTextFile(flags.GetString("reference"));
-      StatusOr<std::vector<StampedPose>> parsed =
-          text.ok() ? ParseTrajectory(*text, flags.GetString("reference")) : StatusOr<std::vector<StampedPose>>(text.status());
+      StatusOr<std::vector<StampedPose>> parsed = LoadTrajectoryFile(flags.GetString("reference"));
       if (!parsed.ok()) {
         std::cerr << "slam: " << parsed.status().message() << "\n";
         return 1;
