@@ -26,7 +26,6 @@ Simulator::Simulator(World world, const SimulatorOptions& options, std::uint64_t
             world_.robot.max_angular_speed_radians_per_second),
       teleop_(options.teleop_timeout_seconds),
       pose_(world_.robot.start),
-      previous_pose_(world_.robot.start),
       laser_rng_(DeriveSeed(seed, 2)),
       thermal_rng_(DeriveSeed(seed, 3)),
       laser_schedule_{options.laser.enabled, options.laser.rate_hz},
@@ -72,7 +71,6 @@ void Simulator::AdvanceRobotTo(std::int64_t target_us) {
       next = {pose_.x_meters, pose_.y_meters, next.theta_radians};
     }
     if (options_.odometry.enabled) odometry_.Advance(pose_, next);
-    previous_pose_ = pose_;
     pose_ = next;
     last_command_ = command;
     now_us_ += dt_us;

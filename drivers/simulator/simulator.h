@@ -88,7 +88,6 @@ class Simulator {
   TourFollower tour_;
   TeleopCommand teleop_;
   Rigid2 pose_;
-  Rigid2 previous_pose_;
   VelocityCommand last_command_;
   std::int64_t now_us_ = 0;
   // One random stream per sensor, so turning one sensor off leaves the others' noise as it was.
