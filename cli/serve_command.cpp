@@ -65,6 +65,7 @@ int RunServe(const std::vector<std::string>& args) {
   flags.Bool("no-odometry", "simulate a robot without wheel odometry");
   flags.Bool("loop", "replay: start the log over at its end");
   flags.Double("fov-degrees", 180.0, "replay: field of view of FLASER/RLASER scans");
+  flags.Bool("strict", "stop at the first malformed log line instead of skipping it");
   flags.String("host", "0.0.0.0", "address to listen on");
   flags.Int("port", 8080, "TCP port (0 = any free port)");
   flags.String("webui", RICHMAP_WEBUI_DIR, "folder of the console's static files");
@@ -87,6 +88,7 @@ int RunServe(const std::vector<std::string>& args) {
     replay.speed = flags.GetDouble("speed");
     replay.loop = flags.GetBool("loop");
     replay.reader.parse.flaser_field_of_view_degrees = flags.GetDouble("fov-degrees");
+    replay.reader.strict = flags.GetBool("strict");
     if (Status s = replay.Validate(); !s.ok()) {
       std::cerr << "serve: " << s.message() << "\n";
       return 2;

@@ -75,6 +75,7 @@ int RunSlam(const std::vector<std::string>& args) {
   flags.Int("seed", 1, "random seed");
   flags.Int("threads", 0, "worker threads (0 = one per core)");
   flags.Double("fov-degrees", 180.0, "field of view of FLASER/RLASER scans");
+  flags.Bool("strict", "stop at the first malformed log line instead of skipping it");
   flags.Double("max-range", 30.0, "beams are used up to this range (m)");
   flags.String("out-trajectory", "", "write the trajectory here (t x y theta per line)");
   flags.String("out-map", "", "write PREFIX.pgm, PREFIX.yaml, PREFIX.png");
@@ -92,6 +93,7 @@ int RunSlam(const std::vector<std::string>& args) {
   }
   carmen::ReaderOptions reader_options;
   reader_options.parse.flaser_field_of_view_degrees = flags.GetDouble("fov-degrees");
+  reader_options.strict = flags.GetBool("strict");
   StatusOr<carmen::LogContents> log = carmen::ReadLog(flags.GetString("log"), reader_options);
   if (!log.ok()) {
     std::cerr << "slam: " << log.status().message() << "\n";

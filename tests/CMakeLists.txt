@@ -96,3 +96,13 @@ if(NODE_EXECUTABLE)
 else()
   message(WARNING "browser tests disabled: node is not installed (make test installs it)")
 endif()
+
+# A malformed log line is skipped with file:line, or stops the run under --strict.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad.log "ODOM 0 0 0 0 0 0 1 h 1\nODOM 1 2\nFLASER 3 1 1 1 0 0 0 0 0 0 2 h 2\n")
+add_test(NAME "richmap slam skips a malformed line naming file and line"
+  COMMAND richmap slam --log ${CMAKE_CURRENT_BINARY_DIR}/bad.log)
+set_tests_properties("richmap slam skips a malformed line naming file and line" PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad.log:2: ODOM: line ends before field 'theta'")
+add_test(NAME "richmap slam --strict stops at a malformed line"
+  COMMAND richmap slam --strict --log ${CMAKE_CURRENT_BINARY_DIR}/bad.log)
+set_tests_properties("richmap slam --strict stops at a malformed line" PROPERTIES WILL_FAIL TRUE)
