@@ -9,7 +9,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -34,7 +36,13 @@ extern char** environ;
 
 struct Counts {
   std::atomic<std::uint64_t> tiles{0}, tile_bytes{0}, poses{0}, status{0}, visible{0}, thermal{0}, bytes{0};
+  // (arrival wall seconds - scan stamp): diffs' and poses'; all viewers share the io thread.
+  std::vector<double> tile_lag, pose_lag;
 };
+
+double Now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 class Viewer : public std::enable_shared_from_this<Viewer> {
  public:
@@ -63,11 +71,20 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
         if (data[0] == 1) {
           ++self->counts_.tiles;
           self->counts_.tile_bytes += n;
+          if ((data[2] & 1) == 0 && n >= 32) {  // diffs only: a keyframe on connect can be old news
+            double stamp;
+            std::memcpy(&stamp, data + 24, 8);
+            self->counts_.tile_lag.push_back(Now() - stamp);
+          }
         }
         if (data[0] == 2) (data[1] == 0 ? self->counts_.visible : self->counts_.thermal)++;
       } else if (n > 12) {
         const std::string text(reinterpret_cast<const char*>(data), std::min<std::size_t>(n, 200));
-        if (text.find("\"pose\"") != std::string::npos) ++self->counts_.poses;
+        if (text.find("\"pose\"") != std::string::npos) {
+          ++self->counts_.poses;
+          const auto pose = nlohmann::json::parse(text, nullptr, false);
+          if (pose.is_object() && pose.contains("t")) self->counts_.pose_lag.push_back(Now() - pose["t"].get<double>());
+        }
         if (text.find("\"status\"") != std::string::npos) ++self->counts_.status;
       }
       self->buffer_.consume(n);
@@ -181,5 +198,20 @@ int main(int argc, char** argv) {
               status["simulator"]["time_seconds"].get<double>(), wall, status.value("mapper", nlohmann::json::object()).value("processed", 0),
               status.value("mapper", nlohmann::json::object()).value("scans", 0),
               status.value("mapper", nlohmann::json::object()).value("dropped", 0));
+  // Sim time runs in step with wall time, offset by when the simulation started: the smallest
+  // pose lag (a pose sent right after its scan) stands for that offset.
+  if (!counts.pose_lag.empty() && !counts.tile_lag.empty()) {
+    const double offset = *std::min_element(counts.pose_lag.begin(), counts.pose_lag.end());
+    auto percentile = [](std::vector<double> v, double q) {
+      std::sort(v.begin(), v.end());
+      return v[static_cast<std::size_t>(q * (v.size() - 1))];
+    };
+    std::vector<double> tile = counts.tile_lag, pose = counts.pose_lag;
+    for (double& v : tile) v -= offset;
+    for (double& v : pose) v -= offset;
+    std::printf("scan -> tile diff in a viewer: p50 %.0f ms, p99 %.0f ms (%zu diffs); scan -> pose: p50 %.0f ms, p99 %.0f ms\n",
+                1e3 * percentile(tile, 0.5), 1e3 * percentile(tile, 0.99), tile.size(), 1e3 * percentile(pose, 0.5),
+                1e3 * percentile(pose, 0.99));
+  }
   return 0;
 }

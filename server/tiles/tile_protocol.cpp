@@ -31,8 +31,8 @@ TileBytes RenderOccupancyTile(const OccupancyGrid& grid, int tile_x, int tile_y)
 }
 
 std::vector<std::uint8_t> EncodeTileMessage(Layer layer, int tile_x, int tile_y, std::uint32_t version,
-                                            float resolution_meters, const TileBytes& bytes, const TileBytes* base,
-                                            std::uint32_t base_version) {
+                                            float resolution_meters, double stamp_seconds, const TileBytes& bytes,
+                                            const TileBytes* base, std::uint32_t base_version) {
   TileBytes body = bytes;
   if (base != nullptr) {
     for (std::size_t i = 0; i < kTileBytes; ++i) body[i] ^= (*base)[i];
@@ -52,6 +52,7 @@ std::vector<std::uint8_t> EncodeTileMessage(Layer layer, int tile_x, int tile_y,
   std::uint32_t resolution_bits;
   std::memcpy(&resolution_bits, &resolution_meters, 4);
   PutU32(&out, 20, resolution_bits);
+  std::memcpy(&out[24], &stamp_seconds, 8);  // little-endian hosts
   return out;
 }
 
@@ -68,6 +69,7 @@ StatusOr<TileMessage> ParseTileMessage(const std::vector<std::uint8_t>& in) {
   m.base_version = GetU32(in, 16);
   const std::uint32_t bits = GetU32(in, 20);
   std::memcpy(&m.resolution_meters, &bits, 4);
+  std::memcpy(&m.stamp_seconds, &in[24], 8);
   m.payload.assign(in.begin() + kTileHeaderBytes, in.end());
   return m;
 }

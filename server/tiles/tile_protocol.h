@@ -32,15 +32,16 @@ struct TileMessage {
   std::uint32_t version = 0;
   std::uint32_t base_version = 0;  // the version a diff applies to; 0 for keyframes
   float resolution_meters = 0.05f;
+  double stamp_seconds = 0.0;  // the stamp of the scan whose insertion made this version
   std::vector<std::uint8_t> payload;  // zlib-deflated bytes (keyframe) or XOR (diff)
 };
 
 constexpr std::uint8_t kTileMessageType = 1;
-constexpr std::size_t kTileHeaderBytes = 24;
+constexpr std::size_t kTileHeaderBytes = 32;
 
 // `base` null: a keyframe; else a diff against it.
 std::vector<std::uint8_t> EncodeTileMessage(Layer layer, int tile_x, int tile_y, std::uint32_t version,
-                                            float resolution_meters, const TileBytes& bytes,
+                                            float resolution_meters, double stamp_seconds, const TileBytes& bytes,
                                             const TileBytes* base, std::uint32_t base_version);
 StatusOr<TileMessage> ParseTileMessage(const std::vector<std::uint8_t>& message);
 // Applies a parsed message: the new tile bytes, given the viewer's copy for a diff.

@@ -16,6 +16,7 @@ std::vector<TileKey> TileTable::Update(const MapSnapshot& snapshot) {
       if (e.identity == identity) continue;
       e.identity = identity;
       e.version = next_version_++;
+      e.stamp_seconds = snapshot.stamp_seconds;
       e.history.emplace_back(e.version, std::make_shared<const TileBytes>(RenderOccupancyTile(grid, tx, ty)));
       if (e.history.size() > kHistory) e.history.pop_front();
       e.encoded.clear();
@@ -52,7 +53,7 @@ Message TileTable::MessageFor(const TileKey& key, std::uint32_t have_version) {
   auto cached = e.encoded.find(base_version);
   if (cached != e.encoded.end()) return cached->second;
   Message m = std::make_shared<const std::vector<std::uint8_t>>(EncodeTileMessage(
-      key.layer, key.x, key.y, e.version, resolution_meters_, *e.history.back().second, base, base_version));
+      key.layer, key.x, key.y, e.version, resolution_meters_, e.stamp_seconds, *e.history.back().second, base, base_version));
   e.encoded.emplace(base_version, m);
   return m;
 }

@@ -43,6 +43,7 @@ class TileTable {
  private:
   struct Entry {
     std::uint32_t version = 0;
+    double stamp_seconds = 0.0;
     const void* identity = nullptr;
     std::deque<std::pair<std::uint32_t, std::shared_ptr<const TileBytes>>> history;  // newest last
     std::map<std::uint32_t, Message> encoded;  // by base version, for the current version

@@ -55,6 +55,7 @@ TEST_CASE("Every example in PROTOCOL.md parses", "[server][protocol]") {
   CHECK(key->tile_y == 3);
   CHECK(key->version == 7);
   CHECK(key->resolution_meters == Approx(0.05f));
+  CHECK(key->stamp_seconds == 41.25);
   StatusOr<TileBytes> cells = ApplyTileMessage(*key, nullptr);
   REQUIRE(cells.ok());
   CHECK((*cells)[10 * 64 + 33] == 0);

@@ -18,18 +18,19 @@ TEST_CASE("Applying a tile's diff to the old version gives the new one byte for 
     new_bytes = old_bytes;
     const int changes = static_cast<int>(rng() % 500);
     for (int i = 0; i < changes; ++i) new_bytes[rng() % kTileBytes] = static_cast<std::uint8_t>(rng());
-    const auto message = EncodeTileMessage(Layer::kOccupancy, trial, -trial, 10 + trial, 0.05f, new_bytes, &old_bytes, 9);
+    const auto message = EncodeTileMessage(Layer::kOccupancy, trial, -trial, 10 + trial, 0.05f, 12.5, new_bytes, &old_bytes, 9);
     StatusOr<TileMessage> parsed = ParseTileMessage(message);
     REQUIRE(parsed.ok());
     CHECK_FALSE(parsed->keyframe);
     CHECK(parsed->tile_x == trial);
     CHECK(parsed->tile_y == -trial);
+    CHECK(parsed->stamp_seconds == 12.5);
     StatusOr<TileBytes> applied = ApplyTileMessage(*parsed, &old_bytes);
     REQUIRE(applied.ok());
     REQUIRE(*applied == new_bytes);
     // A keyframe decodes without a base.
     StatusOr<TileBytes> key = ApplyTileMessage(*ParseTileMessage(EncodeTileMessage(
-        Layer::kOccupancy, 0, 0, 1, 0.05f, new_bytes, nullptr, 0)), nullptr);
+        Layer::kOccupancy, 0, 0, 1, 0.05f, 12.5, new_bytes, nullptr, 0)), nullptr);
     REQUIRE(key.ok());
     REQUIRE(*key == new_bytes);
   }
@@ -37,7 +38,7 @@ TEST_CASE("Applying a tile's diff to the old version gives the new one byte for 
 
 TEST_CASE("Corrupt tile messages are rejected, never a crash", "[server][protocol]") {
   TileBytes bytes{};
-  auto message = EncodeTileMessage(Layer::kOccupancy, 1, 2, 3, 0.05f, bytes, nullptr, 0);
+  auto message = EncodeTileMessage(Layer::kOccupancy, 1, 2, 3, 0.05f, 1.0, bytes, nullptr, 0);
   CHECK_FALSE(ParseTileMessage({1, 2, 3}).ok());
   auto wrong_type = message;
   wrong_type[0] = 9;
@@ -47,7 +48,7 @@ TEST_CASE("Corrupt tile messages are rejected, never a crash", "[server][protoco
   StatusOr<TileMessage> t = ParseTileMessage(truncated);
   REQUIRE(t.ok());
   CHECK_FALSE(ApplyTileMessage(*t, nullptr).ok());
-  StatusOr<TileMessage> diff = ParseTileMessage(EncodeTileMessage(Layer::kOccupancy, 1, 2, 3, 0.05f, bytes, &bytes, 2));
+  StatusOr<TileMessage> diff = ParseTileMessage(EncodeTileMessage(Layer::kOccupancy, 1, 2, 3, 0.05f, 1.0, bytes, &bytes, 2));
   REQUIRE(diff.ok());
   CHECK_FALSE(ApplyTileMessage(*diff, nullptr).ok());  // a diff needs its base
 }

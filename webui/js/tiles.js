@@ -1,6 +1,6 @@
 // Tiles: decodes the server's tile messages (server/protocol/PROTOCOL.md) and keeps each
 // tile's cell bytes and an image of it. A diff is the XOR against the version held here.
-const HEADER_BYTES = 24;
+const HEADER_BYTES = 32;
 export const TILE_CELLS = 64;
 
 async function inflate(bytes) {
@@ -36,6 +36,7 @@ export class TileStore {
     const x = view.getInt32(4, true), y = view.getInt32(8, true);
     const version = view.getUint32(12, true), base = view.getUint32(16, true);
     this.resolution = view.getFloat32(20, true);
+    const stamp = view.getFloat64(24, true);
     const body = await inflate(message.subarray(HEADER_BYTES));
     const key = this.key(layer, x, y);
     const held = this.tiles.get(key);
@@ -45,6 +46,7 @@ export class TileStore {
     }
     const tile = held || { x, y, layer, canvas: document.createElement('canvas') };
     tile.version = version;
+    tile.stamp = stamp;
     tile.bytes = body;
     this.draw(tile);
     this.tiles.set(key, tile);
