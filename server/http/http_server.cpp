@@ -21,6 +21,7 @@ namespace websocket = beast::websocket;
 using tcp = asio::ip::tcp;
 
 class WebSocketSession;
+class MjpegSession;
 
 // State shared by all sessions; touched only on the io thread (except the atomics).
 struct Hub {
@@ -31,6 +32,8 @@ struct Hub {
   TileTable tiles;
   std::uint64_t snapshot_version = 0;
   std::set<std::shared_ptr<WebSocketSession>> viewers;
+  std::set<std::shared_ptr<MjpegSession>> mjpeg_viewers;
+  Message latest_frame[ViewerQueue::kFeeds];  // for viewers that join between frames
   mutable std::mutex counters_mutex;  // Counters() is read from other threads
   ServerCounters counters;
 };
@@ -57,6 +60,9 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
         self->hub_->counters.viewers = static_cast<int>(self->hub_->viewers.size());
       }
       self->queue_.Resync(self->hub_->tiles.Keys());  // a new viewer gets every tile once
+      for (int feed = 0; feed < ViewerQueue::kFeeds; ++feed) {
+        if (self->hub_->latest_frame[feed]) self->queue_.SetVideo(feed, self->hub_->latest_frame[feed]);
+      }
       if (self->hub_->live.status_json) self->queue_.PushControl(MakeText(self->hub_->live.status_json()));
       self->Kick();
       self->Read();
@@ -135,6 +141,71 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
   bool closed_ = false;
 };
 
+// Multipart MJPEG over plain HTTP for clients that are not the console (an <img> tag, VLC):
+// the same JPEG bytes as the WebSocket feed, latest frame only, one write in flight.
+class MjpegSession : public std::enable_shared_from_this<MjpegSession> {
+ public:
+  MjpegSession(beast::tcp_stream stream, std::shared_ptr<Hub> hub, int feed)
+      : stream_(std::move(stream)), hub_(std::move(hub)), feed_(feed) {
+    ++hub_->connections;
+  }
+  ~MjpegSession() { --hub_->connections; }
+  int feed() const { return feed_; }
+
+  void Start() {
+    header_ = std::make_shared<std::string>(
+        "HTTP/1.1 200 OK\r\nServer: richmap\r\nCache-Control: no-store\r\nConnection: close\r\n"
+        "Content-Type: multipart/x-mixed-replace; boundary=richmapframe\r\n\r\n");
+    hub_->mjpeg_viewers.insert(shared_from_this());
+    writing_ = true;
+    stream_.expires_after(std::chrono::seconds(hub_->options.websocket_idle_timeout_seconds));
+    asio::async_write(stream_, asio::buffer(*header_), [self = shared_from_this()](beast::error_code ec, std::size_t) {
+      self->writing_ = false;
+      if (ec) return self->Drop();
+      self->Offer(self->hub_->latest_frame[self->feed_]);
+    });
+  }
+
+  // `frame` is a framed video message; its JPEG follows the header.
+  void Offer(Message frame) {
+    if (frame) pending_ = std::move(frame);
+    if (writing_ || closed_ || !pending_) return;
+    current_ = std::move(pending_);
+    pending_.reset();
+    const std::size_t jpeg_bytes = current_->size() - kVideoHeaderBytes;
+    part_header_ = "--richmapframe\r\nContent-Type: image/jpeg\r\nContent-Length: " + std::to_string(jpeg_bytes) + "\r\n\r\n";
+    const std::array<asio::const_buffer, 3> buffers = {asio::buffer(part_header_),
+                                                       asio::buffer(current_->data() + kVideoHeaderBytes, jpeg_bytes),
+                                                       asio::buffer("\r\n", 2)};
+    writing_ = true;
+    // A client that stops reading is dropped at the timeout instead of holding a frame forever.
+    stream_.expires_after(std::chrono::seconds(hub_->options.websocket_idle_timeout_seconds));
+    asio::async_write(stream_, buffers, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+      self->writing_ = false;
+      self->current_.reset();
+      if (ec) return self->Drop();
+      self->Offer(nullptr);
+    });
+  }
+
+  void Drop() {
+    if (closed_) return;
+    closed_ = true;
+    hub_->mjpeg_viewers.erase(shared_from_this());
+  }
+
+ private:
+  static constexpr std::size_t kVideoHeaderBytes = 24;  // server/video/video_frame.h
+  beast::tcp_stream stream_;
+  std::shared_ptr<Hub> hub_;
+  int feed_;
+  std::shared_ptr<std::string> header_;
+  std::string part_header_;
+  Message current_, pending_;
+  bool writing_ = false;
+  bool closed_ = false;
+};
+
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
   HttpSession(tcp::socket socket, std::shared_ptr<Hub> hub) : stream_(std::move(socket)), hub_(std::move(hub)) {
@@ -166,6 +237,12 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return;
     }
     const auto& req = parser_->get();
+    if (req.method() == http::verb::get &&
+        (req.target() == "/api/v1/feeds/front.mjpg" || req.target() == "/api/v1/feeds/thermal.mjpg")) {
+      const int feed = req.target() == "/api/v1/feeds/front.mjpg" ? 0 : 1;
+      std::make_shared<MjpegSession>(std::move(stream_), hub_, feed)->Start();
+      return;
+    }
     HttpRequest request{std::string(req.method_string()), std::string(req.target()), req.body()};
     HttpResponse response;
     try {
@@ -246,15 +323,21 @@ class HttpServer::Impl : public std::enable_shared_from_this<HttpServer::Impl> {
     io_.stop();
     if (thread_.joinable()) thread_.join();
     hub_->viewers.clear();  // sessions hold the hub: break the cycle
+    hub_->mjpeg_viewers.clear();
   }
 
   int port() const { return port_; }
 
   void PublishVideo(int feed, Message frame) {
+    if (feed < 0 || feed >= ViewerQueue::kFeeds || !frame) return;
     asio::post(io_, [this, feed, frame = std::move(frame)] {
+      hub_->latest_frame[feed] = frame;
       for (const auto& v : hub_->viewers) {
         v->queue().SetVideo(feed, frame);
         v->Kick();
+      }
+      for (const auto& m : hub_->mjpeg_viewers) {
+        if (m->feed() == feed) m->Offer(frame);
       }
     });
   }

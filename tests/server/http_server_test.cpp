@@ -179,3 +179,51 @@ TEST_CASE("Hostile clients are closed: a huge WebSocket message, garbage frames,
 
 }  // namespace
 }  // namespace richmap::server
+
+namespace richmap::server {
+namespace {
+
+// Reads from fd until `needle` has arrived; returns false if the peer closed first.
+bool ReadUntil(int fd, const std::string& needle, std::string* seen) {
+  char buffer[4096];
+  while (seen->find(needle) == std::string::npos) {
+    const ssize_t n = recv(fd, buffer, sizeof(buffer), 0);
+    if (n <= 0) return false;
+    seen->append(buffer, static_cast<std::size_t>(n));
+  }
+  return true;
+}
+
+Message FakeFrame(const std::string& jpeg) {
+  std::vector<std::uint8_t> framed(24, 0);
+  framed[0] = 2;
+  framed.insert(framed.end(), jpeg.begin(), jpeg.end());
+  return std::make_shared<const std::vector<std::uint8_t>>(std::move(framed));
+}
+
+TEST_CASE("The camera feeds are also served as multipart MJPEG over HTTP", "[server]") {
+  HttpServerOptions options;
+  options.address = "127.0.0.1";
+  options.port = 0;
+  HttpServer server(options, [](const HttpRequest&) { return HttpResponse{}; });
+  REQUIRE(server.Start().ok());
+  server.PublishVideo(0, FakeFrame("JPEG-ONE"));  // kept as the latest: a new client gets it at once
+  const int fd = Connect(server.port());
+  REQUIRE(fd >= 0);
+  const std::string request = "GET /api/v1/feeds/front.mjpg HTTP/1.1\r\nHost: x\r\n\r\n";
+  send(fd, request.data(), request.size(), MSG_NOSIGNAL);
+  std::string seen;
+  REQUIRE(ReadUntil(fd, "JPEG-ONE", &seen));
+  CHECK(seen.rfind("HTTP/1.1 200 OK", 0) == 0);
+  CHECK_THAT(seen, Catch::Contains("multipart/x-mixed-replace; boundary=richmapframe"));
+  CHECK_THAT(seen, Catch::Contains("--richmapframe\r\nContent-Type: image/jpeg\r\nContent-Length: 8\r\n\r\nJPEG-ONE"));
+  server.PublishVideo(1, FakeFrame("THERMAL"));  // another feed: not on this stream
+  server.PublishVideo(0, FakeFrame("JPEG-TWO"));
+  REQUIRE(ReadUntil(fd, "JPEG-TWO", &seen));
+  CHECK(seen.find("THERMAL") == std::string::npos);
+  close(fd);
+  server.Stop();
+}
+
+}  // namespace
+}  // namespace richmap::server
