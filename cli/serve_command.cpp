@@ -94,7 +94,7 @@ int RunServe(const std::vector<std::string>& args) {
       return 2;
     }
     source = std::make_unique<carmen::ReplaySource>(replay);
-    source_description = "replaying " + replay.path;
+    source_description = "replayed log '" + replay.path + "'";
   } else {
     StatusOr<sim::World> world = sim::LoadWorld(flags.GetString("sim"));
     if (!world.ok()) {
