@@ -29,7 +29,7 @@ richmap_test(mapping_tests
   LIBS richmap_mapping opencv_calib3d)
 
 richmap_test(slam_simulation_tests
-  SOURCES mapping/slam/slam_simulation_test.cpp
+  SOURCES mapping/slam/slam_simulation_test.cpp mapping/fusion/beam_projector_test.cpp
   LIBS richmap_mapping richmap_simulator)
 
 richmap_test(drivers_tests
