@@ -11,6 +11,7 @@ add_library(richmap_mapping STATIC
   calibration/camera_model.cpp
   evaluation/trajectory_metrics.cpp
   grid/occupancy_grid.cpp
+  grid/rich_layers.cpp
   fusion/beam_projector.cpp
   slam/motion_model.cpp
   slam/scan_matcher.cpp

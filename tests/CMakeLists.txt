@@ -25,6 +25,7 @@ richmap_test(mapping_tests
     mapping/calibration/camera_model_test.cpp
     mapping/evaluation/trajectory_metrics_test.cpp
     mapping/grid/occupancy_grid_test.cpp
+    mapping/grid/rich_layers_test.cpp
     mapping/slam/slam_test.cpp
   LIBS richmap_mapping opencv_calib3d)
 
