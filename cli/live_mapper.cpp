@@ -2,8 +2,11 @@
 
 namespace richmap::cli {
 
-LiveMapper::LiveMapper(const SlamOptions& options)
+LiveMapper::LiveMapper(const SlamOptions& options, std::optional<ThermalCameraSetup> thermal,
+                       const TemperatureLayerOptions& temperature)
     : options_(options),
+      thermal_(std::move(thermal)),
+      temperature_options_(temperature),
       pool_(0),
       slam_(options, [this](int n, const std::function<void(int)>& body) { pool_.For(n, body); }) {
   thread_ = std::thread([this] { Run(); });
@@ -31,12 +34,29 @@ void LiveMapper::Run() {
       odometry_ = odom->odom_from_robot;
       continue;
     }
+    if (auto* frame = std::get_if<ThermalFrame>(&*message)) {
+      thermal_frames_.Add(std::make_shared<const ThermalFrame>(std::move(*frame)));
+      continue;
+    }
     const auto* scan = std::get_if<LaserScan>(&*message);
     if (scan == nullptr) continue;
+    // The thermal frame nearest the scan in time (within 30 ms), fused beam by beam.
+    std::shared_ptr<const ThermalObservations> thermal;
+    if (thermal_) {
+      if (auto frame = thermal_frames_.Nearest(scan->stamp_seconds)) {
+        const BeamProjector projector(CameraModel(thermal_->intrinsics),
+                                      BeamProjector::CameraFromLaser(thermal_->robot_from_camera, scan->robot_from_laser), {});
+        thermal = std::make_shared<const ThermalObservations>(FuseThermal(*scan, *frame, projector));
+      }
+    }
     std::optional<Rigid2> odometry = scan->odom_from_robot ? scan->odom_from_robot : odometry_;
-    StatusOr<bool> processed = slam_.AddScan(*scan, options_.use_odometry ? odometry : std::nullopt);
+    StatusOr<bool> processed = slam_.AddScan(*scan, options_.use_odometry ? odometry : std::nullopt, thermal);
     if (!processed.ok()) continue;  // counted in the statistics; the map is untouched
     const Particle& best = slam_.particle(slam_.best_particle());
+    // Rebuilt from the best trajectory's readings, so it moves with the best particle.
+    TemperatureGrid temperature = *processed || !latest_
+                                      ? BuildTemperatureLayer(best.node.get(), options_.resolution_meters, temperature_options_)
+                                      : latest_->temperature;
     // The latest estimate: the best particle's newest node composed with the motion since.
     const Rigid2 pose = best.pose * slam_.latest_node_from_robot();
     std::lock_guard<std::mutex> lock(mutex_);
@@ -49,6 +69,7 @@ void LiveMapper::Run() {
     snapshot->version = ++version;
     snapshot->stamp_seconds = scan->stamp_seconds;
     snapshot->occupancy = best.grid;  // shares tiles; the mapper's next write clones them
+    snapshot->temperature = std::move(temperature);
     snapshot->map_from_robot = pose;
     snapshot->path_meters = path_;
     snapshot->scans = slam_.statistics().scans;

@@ -8,6 +8,8 @@
 #include <thread>
 
 #include "mapping/sensor/sensor_source.h"
+#include "mapping/calibration/camera_model.h"
+#include "mapping/fusion/rich_map.h"
 #include "mapping/slam/rbpf_slam.h"
 #include "runtime/bounded_queue.h"
 #include "runtime/thread_pool.h"
@@ -15,12 +17,19 @@
 
 namespace richmap::cli {
 
+// Where the thermal camera is, for fusing its frames into the map (none: no temperature).
+struct ThermalCameraSetup {
+  CameraIntrinsics intrinsics;
+  Mounting robot_from_camera;
+};
+
 class LiveMapper {
  public:
-  explicit LiveMapper(const SlamOptions& options);
+  LiveMapper(const SlamOptions& options, std::optional<ThermalCameraSetup> thermal,
+             const TemperatureLayerOptions& temperature);
   ~LiveMapper();
 
-  // From any thread; laser scans and odometry only.
+  // From any thread: laser scans, odometry and thermal frames.
   void Push(SensorMessage message) { queue_.Push(std::move(message)); }
 
   server::SnapshotPtr Latest() const;
@@ -32,6 +41,9 @@ class LiveMapper {
   void Run();
 
   SlamOptions options_;
+  std::optional<ThermalCameraSetup> thermal_;
+  TemperatureLayerOptions temperature_options_;
+  ThermalFrameBuffer thermal_frames_;
   ThreadPool pool_;
   RbpfSlam slam_;
   BoundedQueue<SensorMessage> queue_{256};

@@ -80,6 +80,8 @@ int RunServe(const std::vector<std::string>& args) {
   }
 
   std::unique_ptr<SensorSource> source;
+  CameraIntrinsics thermal_intrinsics;
+  Mounting thermal_mounting;
   sim::SimulatorSource* simulator_source = nullptr;
   std::string source_description;
   if (!flags.GetString("replay").empty()) {
@@ -112,6 +114,8 @@ int RunServe(const std::vector<std::string>& args) {
       return 1;
     }
     source_description = "simulated world '" + world->name + "'";
+    thermal_intrinsics = options->thermal.intrinsics;
+    thermal_mounting = options->thermal.mounting;
     auto simulator = std::make_unique<sim::Simulator>(std::move(world).value(), *options,
                                                       static_cast<std::uint64_t>(flags.GetInt("seed")));
     sim::SimulatorSourceOptions source_options;
@@ -170,7 +174,10 @@ int RunServe(const std::vector<std::string>& args) {
     std::cerr << "serve: --thermal-max must be above --thermal-min\n";
     return 2;
   }
-  LiveMapper mapper(slam_options);
+  // The thermal camera's place: the simulator's; a replayed log has none.
+  std::optional<ThermalCameraSetup> thermal_setup;
+  if (simulator_source != nullptr) thermal_setup = ThermalCameraSetup{thermal_intrinsics, thermal_mounting};
+  LiveMapper mapper(slam_options, thermal_setup, TemperatureLayerOptions{});
 
   server::LiveSources live;
   live.snapshot = [&mapper] { return mapper.Latest(); };
@@ -234,17 +241,19 @@ int RunServe(const std::vector<std::string>& args) {
     }
     if (std::holds_alternative<LaserScan>(message) || std::holds_alternative<Odometry>(message)) {
       mapper.Push(std::move(message));
-    } else if (const auto* frame = std::get_if<CameraFrame>(&message)) {
-      // The camera's own JPEG, framed once for every viewer.
-      server.PublishVideo(0, std::make_shared<const std::vector<std::uint8_t>>(server::EncodeVideoMessage(
-                                 server::Feed::kVisible, frame->stamp_seconds, frame->width, frame->height, 0, 0, *frame->jpeg)));
     } else if (const auto* thermal = std::get_if<ThermalFrame>(&message)) {
+      // Colourised once for every viewer, then handed to the mapper for fusion.
       StatusOr<std::vector<std::uint8_t>> jpeg = EncodeJpeg(server::ColorizeThermal(*thermal, thermal_min, thermal_max), 85);
       if (jpeg.ok()) {
         server.PublishVideo(1, std::make_shared<const std::vector<std::uint8_t>>(server::EncodeVideoMessage(
                                    server::Feed::kThermal, thermal->stamp_seconds, thermal->width, thermal->height,
                                    thermal_min, thermal_max, *jpeg)));
       }
+      mapper.Push(std::move(message));
+    } else if (const auto* frame = std::get_if<CameraFrame>(&message)) {
+      // The camera's own JPEG, framed once for every viewer.
+      server.PublishVideo(0, std::make_shared<const std::vector<std::uint8_t>>(server::EncodeVideoMessage(
+                                 server::Feed::kVisible, frame->stamp_seconds, frame->width, frame->height, 0, 0, *frame->jpeg)));
     }
   });
   if (!started.ok()) {

@@ -13,6 +13,8 @@ add_library(richmap_mapping STATIC
   grid/occupancy_grid.cpp
   grid/rich_layers.cpp
   fusion/beam_projector.cpp
+  fusion/thermal_fusion.cpp
+  fusion/rich_map.cpp
   slam/motion_model.cpp
   slam/scan_matcher.cpp
   slam/correlative_matcher.cpp

@@ -10,6 +10,7 @@
 
 #include "mapping/common/rigid2.h"
 #include "mapping/grid/occupancy_grid.h"
+#include "mapping/grid/rich_layers.h"
 
 namespace richmap::server {
 
@@ -17,6 +18,7 @@ struct MapSnapshot {
   std::uint64_t version = 0;
   double stamp_seconds = 0.0;
   OccupancyGrid occupancy{0.05};
+  TemperatureGrid temperature{0.05};
   Rigid2 map_from_robot;
   std::vector<Eigen::Vector2d> path_meters;
   int scans = 0, processed = 0, particles = 0;

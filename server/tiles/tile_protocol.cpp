@@ -1,5 +1,7 @@
 #include "server/tiles/tile_protocol.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include <zlib.h>
@@ -29,6 +31,20 @@ TileBytes RenderOccupancyTile(const OccupancyGrid& grid, int tile_x, int tile_y)
   }
   return bytes;
 }
+
+TileBytes RenderTemperatureTile(const TemperatureGrid& grid, int tile_x, int tile_y) {
+  TileBytes bytes;
+  bytes.fill(kUnknownByte);
+  const TemperatureGrid::Tile* tile = grid.FindTile(tile_x, tile_y);
+  if (tile == nullptr) return bytes;
+  for (std::size_t i = 0; i < kTileBytes; ++i) {
+    const TemperatureCell& c = (*tile)[i];
+    if (c.known()) bytes[i] = static_cast<std::uint8_t>(std::clamp(std::lround((c.celsius + 20.0f) / 2.0f), 0L, 254L));
+  }
+  return bytes;
+}
+
+float TemperatureFromByte(std::uint8_t value) { return value * 2.0f - 20.0f; }
 
 std::vector<std::uint8_t> EncodeTileMessage(Layer layer, int tile_x, int tile_y, std::uint32_t version,
                                             float resolution_meters, double stamp_seconds, const TileBytes& bytes,

@@ -11,6 +11,7 @@
 
 #include "mapping/common/status.h"
 #include "mapping/grid/occupancy_grid.h"
+#include "mapping/grid/rich_layers.h"
 
 namespace richmap::server {
 
@@ -24,6 +25,11 @@ enum class Layer : std::uint8_t { kOccupancy = 0, kTemperature = 1, kObjects = 2
 // tile's lowest y (south); within a row, x grows east.
 constexpr std::uint8_t kUnknownByte = 255;
 TileBytes RenderOccupancyTile(const OccupancyGrid& grid, int tile_x, int tile_y);
+
+// Temperature cell bytes: 2 C steps from -20 C (byte = round((T + 20) / 2), so 0..254 spans
+// -20..488 C, hotter clamps to 254), 255 = no temperature observed.
+TileBytes RenderTemperatureTile(const TemperatureGrid& grid, int tile_x, int tile_y);
+float TemperatureFromByte(std::uint8_t value);
 
 struct TileMessage {
   Layer layer = Layer::kOccupancy;

@@ -4,26 +4,34 @@ namespace richmap::server {
 
 std::vector<TileKey> TileTable::Update(const MapSnapshot& snapshot) {
   std::vector<TileKey> changed;
-  const OccupancyGrid& grid = snapshot.occupancy;
-  resolution_meters_ = static_cast<float>(grid.resolution_meters());
+  resolution_meters_ = static_cast<float>(snapshot.occupancy.resolution_meters());
+  UpdateLayer(snapshot.occupancy, Layer::kOccupancy, snapshot.stamp_seconds,
+              [&](int x, int y) { return RenderOccupancyTile(snapshot.occupancy, x, y); }, &changed);
+  UpdateLayer(snapshot.temperature, Layer::kTemperature, snapshot.stamp_seconds,
+              [&](int x, int y) { return RenderTemperatureTile(snapshot.temperature, x, y); }, &changed);
+  return changed;
+}
+
+template <typename Grid, typename Render>
+void TileTable::UpdateLayer(const Grid& grid, Layer layer, double stamp_seconds, Render render,
+                            std::vector<TileKey>* changed) {
   const Eigen::Vector2i t0 = grid.min_tile(), n = grid.tile_count();
   for (int ty = t0.y(); ty < t0.y() + n.y(); ++ty) {
     for (int tx = t0.x(); tx < t0.x() + n.x(); ++tx) {
       const void* identity = grid.TileIdentity(tx, ty);
       if (identity == nullptr) continue;
-      const TileKey key{Layer::kOccupancy, tx, ty};
+      const TileKey key{layer, tx, ty};
       Entry& e = entries_[key];
       if (e.identity == identity) continue;
       e.identity = identity;
       e.version = next_version_++;
-      e.stamp_seconds = snapshot.stamp_seconds;
-      e.history.emplace_back(e.version, std::make_shared<const TileBytes>(RenderOccupancyTile(grid, tx, ty)));
+      e.stamp_seconds = stamp_seconds;
+      e.history.emplace_back(e.version, std::make_shared<const TileBytes>(render(tx, ty)));
       if (e.history.size() > kHistory) e.history.pop_front();
       e.encoded.clear();
-      changed.push_back(key);
+      changed->push_back(key);
     }
   }
-  return changed;
 }
 
 std::uint32_t TileTable::Version(const TileKey& key) const {

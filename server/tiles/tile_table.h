@@ -48,6 +48,9 @@ class TileTable {
     std::deque<std::pair<std::uint32_t, std::shared_ptr<const TileBytes>>> history;  // newest last
     std::map<std::uint32_t, Message> encoded;  // by base version, for the current version
   };
+  template <typename Grid, typename Render>
+  void UpdateLayer(const Grid& grid, Layer layer, double stamp_seconds, Render render, std::vector<TileKey>* changed);
+
   std::map<TileKey, Entry> entries_;
   float resolution_meters_ = 0.05f;
   std::uint32_t next_version_ = 1;

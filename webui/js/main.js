@@ -1,6 +1,6 @@
 // The console's wiring: connection -> state -> views. Views never touch the socket.
 import { Connection } from './connection.js';
-import { TileStore } from './tiles.js';
+import { TEMPERATURE, TILE_CELLS, TileStore, celsiusFromByte } from './tiles.js';
 import { MapView } from './map_view.js';
 import { Feeds, showConnection, showStatus } from './panels.js';
 import { attachTeleop } from './teleop.js';
@@ -49,7 +49,39 @@ view.onTap = (p) => {
   const info = document.getElementById('cell-info');
   const cell = tiles.cellAt(p.x, p.y);
   const occupancy = !cell || cell.value === 255 ? 'not seen' : `${Math.round(100 * (1 - cell.value / 254))} % occupied`;
-  info.textContent = `x ${p.x.toFixed(2)} m, y ${p.y.toFixed(2)} m — ${occupancy}`;
+  // A wall's temperature sits in its cell; look one cell around a tap for it.
+  let temperature = '';
+  for (let dy = -1; dy <= 1 && !temperature; dy++) {
+    for (let dx = -1; dx <= 1 && !temperature; dx++) {
+      const t = tiles.cellAt(p.x + dx * tiles.resolution, p.y + dy * tiles.resolution, TEMPERATURE);
+      if (t && t.value !== 255) temperature = `, ${celsiusFromByte(t.value)} °C`;
+    }
+  }
+  info.textContent = `x ${p.x.toFixed(2)} m, y ${p.y.toFixed(2)} m — ${occupancy}${temperature}`;
   info.hidden = false;
+};
+
+// Alerts: a surface hotter than the threshold (?alert=C, default 60 C), one per tile at its
+// hottest cell; listed in the panel and ringed on the map.
+const alertCelsius = Number(new URLSearchParams(location.search).get('alert') || 60);
+const hotTiles = new Map();
+tiles.onTemperature = (tile) => {
+  let hottest = -1, at = -1;
+  tile.bytes.forEach((v, i) => { if (v !== 255 && v > hottest) { hottest = v; at = i; } });
+  const key = `${tile.x}:${tile.y}`;
+  if (hottest >= 0 && celsiusFromByte(hottest) >= alertCelsius) {
+    const cx = tile.x * TILE_CELLS + (at % TILE_CELLS), cy = tile.y * TILE_CELLS + Math.floor(at / TILE_CELLS);
+    hotTiles.set(key, { x: (cx + 0.5) * tiles.resolution, y: (cy + 0.5) * tiles.resolution, celsius: celsiusFromByte(hottest) });
+  } else {
+    hotTiles.delete(key);
+  }
+  view.alerts = [...hotTiles.values()];
+  const list = document.getElementById('alerts');
+  list.replaceChildren(...view.alerts.sort((a, b) => b.celsius - a.celsius).slice(0, 8).map((a) => {
+    const li = document.createElement('li');
+    li.textContent = `${a.celsius} °C at (${a.x.toFixed(1)}, ${a.y.toFixed(1)}) m`;
+    return li;
+  }));
+  document.getElementById('alerts-box').hidden = view.alerts.length === 0;
 };
 attachTeleop(document.getElementById('teleop'), document.getElementById('stick'), (c) => connection.send(c));

@@ -1,6 +1,6 @@
 // MapView: draws the map in metres on a canvas — tiles, path, robot — with one-finger pan,
 // two-finger pinch zoom, wheel zoom and tap-for-details. It reads state, never the socket.
-import { TILE_CELLS } from './tiles.js';
+import { OCCUPANCY, TEMPERATURE, TILE_CELLS } from './tiles.js';
 
 export class MapView {
   constructor(canvas, tiles, state) {
@@ -10,7 +10,8 @@ export class MapView {
     this.scale = 20;          // pixels per metre
     this.center = { x: 0, y: 0 };  // map point at the canvas centre
     this.follow = true;
-    this.layers = { occupancy: true, robot: true };
+    this.layers = { occupancy: true, temperature: true, robot: true, alerts: true };
+    this.alerts = [];  // {x, y, celsius}, drawn as rings
     this.pointers = new Map();
     this.onTap = () => {};
     this.dirty = true;
@@ -98,15 +99,18 @@ export class MapView {
     g.fillStyle = '#7f8285';
     g.fillRect(0, 0, w, h);
     g.imageSmoothingEnabled = false;
-    if (this.layers.occupancy) {
+    for (const [layer, on] of [[OCCUPANCY, this.layers.occupancy], [TEMPERATURE, this.layers.temperature]]) {
+      if (!on) continue;
       const size = TILE_CELLS * this.tiles.resolution;
       for (const tile of this.tiles.tiles.values()) {
+        if (tile.layer !== layer) continue;
         const [x0, y0] = this.toScreen(tile.x * size, (tile.y + 1) * size);
         const side = size * this.scale * this.dpr;
         if (x0 > w || y0 > h || x0 + side < 0 || y0 + side < 0) continue;
         g.drawImage(tile.canvas, x0, y0, side + 0.5, side + 0.5);
       }
     }
+    if (this.layers.alerts) this.drawAlerts(g);
     if (this.layers.robot) this.drawRobot(g);
     this.drawScaleBar();
   }
@@ -139,6 +143,17 @@ export class MapView {
     g.fill();
     g.stroke();
     g.restore();
+  }
+
+  drawAlerts(g) {
+    g.lineWidth = 3 * this.dpr;
+    g.strokeStyle = '#ff1744';
+    for (const a of this.alerts) {
+      const [px, py] = this.toScreen(a.x, a.y);
+      g.beginPath();
+      g.arc(px, py, 14 * this.dpr, 0, 2 * Math.PI);
+      g.stroke();
+    }
   }
 
   drawScaleBar() {

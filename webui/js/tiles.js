@@ -8,9 +8,28 @@ async function inflate(bytes) {
   return new Uint8Array(await new Response(stream).arrayBuffer());
 }
 
+export const OCCUPANCY = 0;
+export const TEMPERATURE = 1;
+
 function occupancyColour(value) {
-  if (value === 255) return [127, 130, 133];  // never seen
-  return [value, value, value];               // 0 always hit (black) .. 254 free (white)
+  if (value === 255) return [127, 130, 133, 255];  // never seen
+  return [value, value, value, 255];               // 0 always hit (black) .. 254 free (white)
+}
+
+// Temperature bytes are 2 C steps from -20 C (PROTOCOL.md); 255 = none.
+export function celsiusFromByte(value) { return value * 2 - 20; }
+
+// Blue cold .. red hot over 0..150 C, as the thermal feed and the thesis colour walls.
+export function heatColour(celsius) {
+  const t = Math.min(1, Math.max(0, celsius / 150));
+  const stops = [[0, 0, 127], [0, 0, 255], [0, 255, 255], [255, 255, 0], [255, 0, 0], [127, 0, 0]];
+  const f = t * (stops.length - 1), i = Math.min(stops.length - 2, Math.floor(f)), u = f - i;
+  return stops[i].map((c, k) => Math.round(c + (stops[i + 1][k] - c) * u));
+}
+
+function temperatureColour(value) {
+  if (value === 255) return [0, 0, 0, 0];  // no observation: transparent, the wall shows black
+  return [...heatColour(celsiusFromByte(value)), 255];
 }
 
 export class TileStore {
@@ -19,6 +38,7 @@ export class TileStore {
     this.resolution = 0.05;
     this.pending = Promise.resolve();
     this.onChange = () => {};
+    this.onTemperature = () => {};
   }
 
   key(layer, x, y) { return `${layer}:${x}:${y}`; }
@@ -50,6 +70,7 @@ export class TileStore {
     tile.bytes = body;
     this.draw(tile);
     this.tiles.set(key, tile);
+    if (layer === TEMPERATURE) this.onTemperature(tile);
     this.onChange();
   }
 
@@ -62,18 +83,20 @@ export class TileStore {
       // Byte row 0 is the tile's south edge; canvas row 0 is its top.
       const canvasRow = TILE_CELLS - 1 - row;
       for (let col = 0; col < TILE_CELLS; col++) {
-        const [r, g, b] = occupancyColour(tile.bytes[row * TILE_CELLS + col]);
+        const value = tile.bytes[row * TILE_CELLS + col];
+        const [r, g, b, a] = tile.layer === TEMPERATURE ? temperatureColour(value) : occupancyColour(value);
         const o = 4 * (canvasRow * TILE_CELLS + col);
-        image.data[o] = r; image.data[o + 1] = g; image.data[o + 2] = b; image.data[o + 3] = 255;
+        image.data[o] = r; image.data[o + 1] = g; image.data[o + 2] = b; image.data[o + 3] = a;
       }
     }
     context.putImageData(image, 0, 0);
   }
 
-  cellAt(xMeters, yMeters) {
+  // The byte of a layer at a map point, or null where that layer has no tile.
+  cellAt(xMeters, yMeters, layer = OCCUPANCY) {
     const cx = Math.floor(xMeters / this.resolution), cy = Math.floor(yMeters / this.resolution);
     const tx = Math.floor(cx / TILE_CELLS), ty = Math.floor(cy / TILE_CELLS);
-    const tile = this.tiles.get(this.key(0, tx, ty));
+    const tile = this.tiles.get(this.key(layer, tx, ty));
     if (!tile) return null;
     const value = tile.bytes[(cy - ty * TILE_CELLS) * TILE_CELLS + (cx - tx * TILE_CELLS)];
     return { cx, cy, value };
