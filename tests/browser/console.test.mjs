@@ -73,6 +73,14 @@ test('tiles update and the robot moves', async () => {
   await page.screenshot({ path: `${artifacts}/02-moved.png` });
 });
 
+test('the temperature layer arrives and toggles', async () => {
+  await page.waitForFunction(() => [...window.richmap.tiles.tiles.values()].some((t) => t.layer === 1));
+  await page.tap('#layers input[data-layer="temperature"]');
+  assert.equal(await page.evaluate(() => window.richmap.view.layers.temperature), false);
+  await page.tap('#layers input[data-layer="temperature"]');
+  assert.equal(await page.evaluate(() => window.richmap.view.layers.temperature), true);
+});
+
 test('both camera feeds show frames', async () => {
   await page.waitForFunction(() => Number(document.querySelector('#feed-visible img').dataset.frames || 0) >= 3);
   await page.waitForFunction(() => Number(document.querySelector('#feed-thermal img').dataset.frames || 0) >= 3);

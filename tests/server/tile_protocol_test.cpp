@@ -131,3 +131,25 @@ TEST_CASE("ViewerQueue: control first, latest pose and video only, tiles merged,
 
 }  // namespace
 }  // namespace richmap::server
+
+namespace richmap::server {
+namespace {
+
+TEST_CASE("Temperature tiles carry 2 C steps and name unobserved cells", "[server][protocol]") {
+  TemperatureGrid grid(0.05);
+  REQUIRE(ObserveTemperature({}, {3, 5}, 90.0f, 0.0, &grid).ok());
+  REQUIRE(ObserveTemperature({}, {4, 5}, 900.0f, 0.0, &grid).ok());
+  const TileBytes bytes = RenderTemperatureTile(grid, 0, 0);
+  CHECK(TemperatureFromByte(bytes[5 * 64 + 3]) == 90.0f);
+  CHECK(bytes[5 * 64 + 4] == 254);  // clamped at the top of the scale
+  CHECK(bytes[0] == kUnknownByte);
+  MapSnapshot snapshot;
+  snapshot.temperature = grid;
+  TileTable table;
+  const auto changed = table.Update(snapshot);
+  REQUIRE(changed.size() == 1);
+  CHECK(changed[0].layer == Layer::kTemperature);
+}
+
+}  // namespace
+}  // namespace richmap::server

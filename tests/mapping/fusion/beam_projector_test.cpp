@@ -115,3 +115,46 @@ TEST_CASE("Beams behind the camera, outside the image or without a return projec
 
 }  // namespace
 }  // namespace richmap
+
+#include "mapping/fusion/rich_map.h"
+
+namespace richmap {
+namespace {
+
+TEST_CASE("The temperature layer is rebuilt from a trajectory's readings at that trajectory's poses",
+          "[mapping][fusion]") {
+  auto readings = std::make_shared<const ThermalObservations>(ThermalObservations{{{2.0f, 0.0f}, 95.0f}});
+  auto first = std::make_shared<TrajectoryNode>();
+  first->pose = Rigid2{0.0, 0.0, 0.0};
+  first->thermal = readings;
+  auto second = std::make_shared<TrajectoryNode>();
+  second->index = 1;
+  second->pose = Rigid2{1.0, 0.0, 0.0};
+  second->thermal = readings;
+  second->parent = first;
+  const TemperatureGrid layer = BuildTemperatureLayer(second.get(), 0.05, {});
+  CHECK(layer.Get(layer.CellOf({2.01, 0.01})).celsius == 95.0f);
+  CHECK(layer.Get(layer.CellOf({3.01, 0.01})).celsius == 95.0f);
+  // Another particle's trajectory puts the same readings elsewhere.
+  auto other = std::make_shared<TrajectoryNode>(*second);
+  other->pose = Rigid2{1.0, 1.0, 0.0};
+  const TemperatureGrid moved = BuildTemperatureLayer(other.get(), 0.05, {});
+  CHECK_FALSE(moved.Get(moved.CellOf({3.01, 0.01})).known());
+  CHECK(moved.Get(moved.CellOf({3.01, 1.01})).celsius == 95.0f);
+}
+
+TEST_CASE("ThermalFrameBuffer returns the frame nearest a scan within the tolerance, in any arrival order",
+          "[mapping][fusion]") {
+  ThermalFrameBuffer buffer(0.03, 4);
+  for (double t : {1.08, 1.00, 1.04}) {
+    auto f = std::make_shared<ThermalFrame>();
+    f->stamp_seconds = t;
+    buffer.Add(f);
+  }
+  CHECK(buffer.Nearest(1.035)->stamp_seconds == 1.04);
+  CHECK(buffer.Nearest(1.001)->stamp_seconds == 1.00);
+  CHECK(buffer.Nearest(1.2) == nullptr);  // too old: not used
+}
+
+}  // namespace
+}  // namespace richmap
