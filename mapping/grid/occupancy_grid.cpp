@@ -4,6 +4,22 @@
 #include <cmath>
 
 namespace richmap {
+namespace {
+
+void Clamp(int clamp_visits, OccupancyCell* c) {
+  if (clamp_visits <= 0 || c->visits < clamp_visits) return;
+  // Halve the evidence, keeping its ratio and its hit mean.
+  const std::uint16_t hits = static_cast<std::uint16_t>((c->hits + 1) / 2);
+  if (c->hits > 0) {
+    const float scale = static_cast<float>(hits) / c->hits;
+    c->hit_sum_x *= scale;
+    c->hit_sum_y *= scale;
+  }
+  c->hits = hits;
+  c->visits = static_cast<std::uint16_t>(c->visits / 2);
+}
+
+}  // namespace
 
 Rigid2 RobotFromLaser(const LaserScan& scan) {
   return Rigid2{scan.robot_from_laser.x_meters, scan.robot_from_laser.y_meters, scan.robot_from_laser.yaw_radians};
@@ -30,6 +46,7 @@ void InsertScan(const LaserScan& scan, const Rigid2& map_from_robot, const Inser
     int error = dx + dy;
     while (x != end.x() || y != end.y()) {
       OccupancyCell& c = grid->Mutable({x, y});
+      Clamp(options.clamp_visits, &c);
       if (c.visits < 65535) ++c.visits;
       const int e2 = 2 * error;
       if (e2 >= dy) {
@@ -42,6 +59,7 @@ void InsertScan(const LaserScan& scan, const Rigid2& map_from_robot, const Inser
       }
     }
     OccupancyCell& c = grid->Mutable(end);
+    Clamp(options.clamp_visits, &c);
     if (c.visits < 65535) ++c.visits;
     if (hit && c.hits < 65535) {
       ++c.hits;

@@ -28,6 +28,10 @@ using OccupancyGrid = TiledGrid<OccupancyCell>;
 struct InsertionOptions {
   double max_usable_range_meters = 30.0;  // beams longer than this are cut: free up to here, no hit
   int beam_stride = 1;                    // insert every n-th beam
+  // Clamping (thesis Table 6.2): when a cell's visits reach this, hits and visits are halved,
+  // so old evidence weighs at most half and the map follows change — a wall that collapses
+  // turns free within a bounded number of passing beams (see the grid tests). 0 = never.
+  int clamp_visits = 32;
 };
 
 // Marks the cells along each beam free and its endpoint occupied, from the laser pose

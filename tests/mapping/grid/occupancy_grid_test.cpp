@@ -57,3 +57,33 @@ TEST_CASE("The grid grows in every direction as the robot leaves it", "[mapping]
 
 }  // namespace
 }  // namespace richmap
+
+namespace richmap {
+namespace {
+
+TEST_CASE("With clamping a collapsed wall turns free within a bounded number of passing beams", "[mapping][grid]") {
+  OccupancyGrid grid(0.1);
+  const InsertionOptions options;  // clamp 32
+  LaserScan to_wall = OneBeam(1.0f);
+  for (int i = 0; i < 500; ++i) InsertScan(to_wall, Rigid2{0.05, 0.05, 0.0}, options, &grid);
+  const Eigen::Vector2i wall = grid.CellOf({1.05, 0.05});
+  CHECK(grid.Get(wall).occupancy() > 0.9f);
+  // The wall is gone: beams now pass through to 3 m.
+  int passes = 0;
+  while (grid.Get(wall).hits * 4 >= grid.Get(wall).visits) {  // still "occupied" to the matcher
+    InsertScan(OneBeam(3.0f), Rigid2{0.05, 0.05, 0.0}, options, &grid);
+    ++passes;
+    REQUIRE(passes < 200);
+  }
+  CHECK(passes <= 60);
+  // Without clamping the 500 old hits would need some 1500 passes.
+  OccupancyGrid unclamped(0.1);
+  InsertionOptions never;
+  never.clamp_visits = 0;
+  for (int i = 0; i < 500; ++i) InsertScan(to_wall, Rigid2{0.05, 0.05, 0.0}, never, &unclamped);
+  for (int i = 0; i < 60; ++i) InsertScan(OneBeam(3.0f), Rigid2{0.05, 0.05, 0.0}, never, &unclamped);
+  CHECK(unclamped.Get(wall).hits * 4 >= unclamped.Get(wall).visits);
+}
+
+}  // namespace
+}  // namespace richmap
