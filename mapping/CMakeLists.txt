@@ -13,6 +13,7 @@ add_library(richmap_mapping STATIC
   grid/occupancy_grid.cpp
   grid/rich_layers.cpp
   fusion/beam_projector.cpp
+  detection/object_detector.cpp
   fusion/thermal_fusion.cpp
   fusion/rich_map.cpp
   slam/motion_model.cpp
@@ -21,6 +22,6 @@ add_library(richmap_mapping STATIC
   slam/rbpf_slam.cpp
 )
 target_link_libraries(richmap_mapping PUBLIC
-  Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d
+  Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d opencv_objdetect
   PRIVATE PkgConfig::TURBOJPEG)
 target_include_directories(richmap_mapping PUBLIC ${CMAKE_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})

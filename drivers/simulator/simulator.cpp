@@ -7,6 +7,36 @@
 
 namespace richmap::sim {
 
+std::vector<Detection> TrueDetections(const World& world, const SurfaceBuffer& buffer) {
+  struct Extent {
+    int min_c = INT32_MAX, min_r = INT32_MAX, max_c = -1, max_r = -1, pixels = 0;
+  };
+  std::vector<Extent> extents(world.objects.size());
+  for (int r = 0; r < buffer.height; ++r) {
+    for (int c = 0; c < buffer.width; ++c) {
+      const std::int32_t code = buffer.At(c, r);
+      if (!SurfaceBuffer::IsObject(code)) continue;
+      Extent& e = extents[code - SurfaceBuffer::kObjectBase];
+      e.min_c = std::min(e.min_c, c);
+      e.max_c = std::max(e.max_c, c);
+      e.min_r = std::min(e.min_r, r);
+      e.max_r = std::max(e.max_r, r);
+      ++e.pixels;
+    }
+  }
+  std::vector<Detection> detections;
+  for (std::size_t i = 0; i < extents.size(); ++i) {
+    const Extent& e = extents[i];
+    if (e.pixels < 50) continue;
+    const double w = e.max_c - e.min_c + 1, h = e.max_r - e.min_r + 1;
+    detections.push_back({cv::Rect2d(e.min_c, e.min_r, w, h),
+                          world.objects[i].kind == ObjectKind::kGasCylinder ? ObjectClass::kGasCylinder
+                                                                             : ObjectClass::kFireExtinguisher,
+                          static_cast<float>(e.pixels / (w * h))});
+  }
+  return detections;
+}
+
 std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t stream) {
   // SplitMix64 finaliser: well-spread child seeds from (seed, stream).
   std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
@@ -125,6 +155,7 @@ std::vector<SensorMessage> Simulator::Step() {
     ++camera_schedule_.count;
     camera_renderer_.Trace(world_, *geometry_, pose_, /*glass_opaque=*/false, &surface_buffer_);
     const cv::Mat bgr = camera_renderer_.ShadeVisible(world_, surface_buffer_, pose_);
+    last_camera_detections_ = TrueDetections(world_, surface_buffer_);
     StatusOr<std::vector<std::uint8_t>> jpeg = EncodeJpeg(bgr, options_.camera.jpeg_quality);
     if (jpeg.ok()) {
       CameraFrame frame;

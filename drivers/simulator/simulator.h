@@ -17,6 +17,7 @@
 #include "drivers/simulator/scene.h"
 #include "drivers/simulator/sensor_options.h"
 #include "drivers/simulator/world.h"
+#include "mapping/detection/object_detector.h"
 #include "mapping/grid/grid_geometry.h"
 #include "mapping/sensor/sensor_source.h"
 
@@ -60,6 +61,11 @@ class Simulator {
   TrueOccupancyGrid TrueOccupancy(double resolution_meters) const;
   std::vector<TrueObject> TrueObjects() const;
 
+  // Ground-truth boxes of the objects the last visible-camera frame shows: the extent of each
+  // object's visible pixels (at least 50 of them), scored by the share of its box it fills.
+  // For tests and evaluation, fed to fusion in place of a detector.
+  const std::vector<Detection>& last_camera_detections() const { return last_camera_detections_; }
+
   const LaserSimulator& laser() const { return laser_; }
   CameraRenderer& thermal_renderer() { return thermal_renderer_; }
   CameraRenderer& camera_renderer() { return camera_renderer_; }
@@ -84,6 +90,7 @@ class Simulator {
   CameraRenderer thermal_renderer_;
   CameraRenderer camera_renderer_;
   SurfaceBuffer surface_buffer_;
+  std::vector<Detection> last_camera_detections_;
   OdometryModel odometry_;
   TourFollower tour_;
   TeleopCommand teleop_;
@@ -94,6 +101,9 @@ class Simulator {
   std::mt19937_64 laser_rng_, thermal_rng_;
   Schedule laser_schedule_, odometry_schedule_, thermal_schedule_, camera_schedule_;
 };
+
+// The objects a rendered visible frame shows, as boxes (see Simulator::last_camera_detections).
+std::vector<Detection> TrueDetections(const World& world, const SurfaceBuffer& buffer);
 
 // Deterministic child seed for a named stream.
 std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t stream);

@@ -1,0 +1,86 @@
+#include "mapping/detection/object_detector.h"
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
+
+namespace richmap {
+
+const char* ToString(ObjectClass c) {
+  switch (c) {
+    case ObjectClass::kNone: return "none";
+    case ObjectClass::kGasCylinder: return "gas_cylinder";
+    case ObjectClass::kFireExtinguisher: return "fire_extinguisher";
+  }
+  return "unknown";
+}
+
+Status CascadeDetectorOptions::Validate() const {
+  if (!(scale_factor > 1.0 && scale_factor < 2.0)) return Status::Error("detector.scale_factor: must be in (1, 2)");
+  if (min_neighbors < 0 || min_neighbors > 50) return Status::Error("detector.min_neighbors: must be 0..50");
+  if (min_size_pixels < 4 || min_size_pixels > 1000) return Status::Error("detector.min_size_pixels: must be 4..1000");
+  return Status::Ok();
+}
+
+struct CascadeDetector::Impl {
+  cv::CascadeClassifier classifier;
+};
+
+CascadeDetector::CascadeDetector(ObjectClass object_class, const CascadeDetectorOptions& options)
+    : impl_(std::make_shared<Impl>()), object_class_(object_class), options_(options) {}
+
+StatusOr<std::unique_ptr<CascadeDetector>> CascadeDetector::FromXml(const std::string& xml_text, ObjectClass object_class,
+                                                                    const CascadeDetectorOptions& options) {
+  if (Status s = options.Validate(); !s.ok()) return s;
+  if (object_class == ObjectClass::kNone) return Status::Error("detector: a cascade must detect a class");
+  std::unique_ptr<CascadeDetector> detector(new CascadeDetector(object_class, options));
+  try {
+    cv::FileStorage storage(xml_text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    if (!storage.isOpened() || !detector->impl_->classifier.read(storage.getFirstTopLevelNode()) ||
+        detector->impl_->classifier.empty()) {
+      return Status::Error("detector: not an OpenCV cascade (XML with a <cascade> node)");
+    }
+  } catch (const cv::Exception& e) {
+    return Status::Error(std::string("detector: cannot read the cascade: ") + e.what());
+  }
+  return detector;
+}
+
+StatusOr<std::vector<Detection>> CascadeDetector::Detect(const cv::Mat& bgr) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) return Status::Error("detector: expected an 8-bit BGR image");
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  cv::equalizeHist(grey, grey);
+  std::vector<cv::Rect> boxes;
+  std::vector<int> neighbours;
+  impl_->classifier.detectMultiScale(grey, boxes, neighbours, options_.scale_factor, options_.min_neighbors, 0,
+                                     cv::Size(options_.min_size_pixels, options_.min_size_pixels));
+  std::vector<Detection> detections;
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    detections.push_back({cv::Rect2d(boxes[i]), object_class_, i < neighbours.size() ? static_cast<float>(neighbours[i]) : 1.0f});
+  }
+  return detections;
+}
+
+StatusOr<std::vector<Detection>> CheckDetections(const std::vector<Detection>& detections, int width, int height) {
+  std::vector<Detection> checked;
+  const cv::Rect2d image(0, 0, width, height);
+  for (std::size_t i = 0; i < detections.size(); ++i) {
+    const Detection& d = detections[i];
+    const cv::Rect2d& b = d.box_pixels;
+    if (!std::isfinite(b.x) || !std::isfinite(b.y) || !std::isfinite(b.width) || !std::isfinite(b.height) ||
+        !(b.width > 0.0) || !(b.height > 0.0)) {
+      return Status::Error("detection " + std::to_string(i) + ": box is not a finite, positive rectangle");
+    }
+    if (d.object_class != ObjectClass::kGasCylinder && d.object_class != ObjectClass::kFireExtinguisher) {
+      return Status::Error("detection " + std::to_string(i) + ": unknown object class");
+    }
+    const cv::Rect2d clipped = b & image;
+    if (clipped.area() <= 0.0) continue;
+    checked.push_back({clipped, d.object_class, d.score});
+  }
+  return checked;
+}
+
+}  // namespace richmap
