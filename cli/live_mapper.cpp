@@ -50,7 +50,7 @@ void LiveMapper::Run() {
       }
     }
     std::optional<Rigid2> odometry = scan->odom_from_robot ? scan->odom_from_robot : odometry_;
-    StatusOr<bool> processed = slam_.AddScan(*scan, options_.use_odometry ? odometry : std::nullopt, thermal);
+    StatusOr<bool> processed = slam_.AddScan(*scan, options_.use_odometry ? odometry : std::nullopt, NodeReadings{thermal, nullptr});
     if (!processed.ok()) continue;  // counted in the statistics; the map is untouched
     const Particle& best = slam_.particle(slam_.best_particle());
     // Rebuilt from the best trajectory's readings, so it moves with the best particle.

@@ -16,6 +16,7 @@ add_library(richmap_mapping STATIC
   detection/object_detector.cpp
   fusion/thermal_fusion.cpp
   fusion/rich_map.cpp
+  fusion/object_fusion.cpp
   slam/motion_model.cpp
   slam/scan_matcher.cpp
   slam/correlative_matcher.cpp

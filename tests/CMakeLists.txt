@@ -33,6 +33,7 @@ richmap_test(slam_simulation_tests
   SOURCES mapping/slam/slam_simulation_test.cpp mapping/fusion/beam_projector_test.cpp
           mapping/fusion/rich_map_simulation_test.cpp
           mapping/detection/object_detector_test.cpp
+          mapping/fusion/object_map_simulation_test.cpp
   LIBS richmap_mapping richmap_simulator)
 
 richmap_test(drivers_tests

@@ -12,5 +12,6 @@ namespace richmap {
 // Replays every node's thermal observations, oldest first, into a fresh layer.
 TemperatureGrid BuildTemperatureLayer(const TrajectoryNode* newest, double resolution_meters,
                                       const TemperatureLayerOptions& options);
+ObjectGrid BuildObjectLayer(const TrajectoryNode* newest, double resolution_meters, const ObjectLayerOptions& options);
 
 }  // namespace richmap

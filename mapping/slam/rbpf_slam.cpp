@@ -58,7 +58,7 @@ std::vector<Rigid2> RbpfSlam::BestTrajectory() const {
 }
 
 StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot,
-                                 std::shared_ptr<const ThermalObservations> thermal) {
+                                 NodeReadings readings) {
   if (Status s = ValidateLaserScan(scan); !s.ok()) {
     ++statistics_.rejected;
     return s;
@@ -78,7 +78,7 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
     const Rigid2 start = options_.use_odometry ? *odom_from_robot : Rigid2{};
     OccupancyGrid grid(options_.resolution_meters);
     InsertScan(scan, start, insertion_, &grid);
-    auto node = std::make_shared<const TrajectoryNode>(TrajectoryNode{0, scan.stamp_seconds, start, shared_scan, thermal, nullptr});
+    auto node = std::make_shared<const TrajectoryNode>(TrajectoryNode{0, scan.stamp_seconds, start, shared_scan, readings, nullptr});
     const double uniform = -std::log(static_cast<double>(particle_count()));
     for (Particle& p : particles_) p = Particle{start, uniform, grid, node};
     statistics_.last_neff = particle_count();
@@ -120,7 +120,7 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
   }
 
   const int node_index = node_count_++;
-  parallel_(particle_count(), [&](int i) { ProcessParticle(i, prepared, increment, shared_scan, thermal, node_index); });
+  parallel_(particle_count(), [&](int i) { ProcessParticle(i, prepared, increment, shared_scan, readings, node_index); });
   if (odom_from_robot) odometry_at_node_ = *odom_from_robot;
 
   // Normalise in log space, then resample if the particles have degenerated.
@@ -146,7 +146,7 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
 
 void RbpfSlam::ProcessParticle(int i, const PreparedScan& prepared, const Rigid2& increment,
                                const std::shared_ptr<const LaserScan>& scan,
-                               const std::shared_ptr<const ThermalObservations>& thermal, int node_index) {
+                               const NodeReadings& readings, int node_index) {
   Particle& p = particles_[i];
   // A random stream per (reading, particle): results do not depend on thread scheduling.
   std::mt19937_64 rng(options_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(node_index) * 1000003ull + i);
@@ -203,7 +203,7 @@ void RbpfSlam::ProcessParticle(int i, const PreparedScan& prepared, const Rigid2
   }
   p.pose = pose;
   InsertScan(*scan, pose, insertion_, &p.grid);
-  p.node = std::make_shared<const TrajectoryNode>(TrajectoryNode{node_index, scan->stamp_seconds, pose, scan, thermal, p.node});
+  p.node = std::make_shared<const TrajectoryNode>(TrajectoryNode{node_index, scan->stamp_seconds, pose, scan, readings, p.node});
 }
 
 double EffectiveSampleSize(const std::vector<double>& w) {

@@ -70,13 +70,21 @@ struct SlamOptions {
 // that descend from the same ancestor, and keep their readings for re-rendering.
 struct ThermalObservation;
 using ThermalObservations = std::vector<ThermalObservation>;
+struct ObjectObservation;
+using ObjectObservations = std::vector<ObjectObservation>;
+
+// What a processed reading saw besides its scan, kept on its trajectory node.
+struct NodeReadings {
+  std::shared_ptr<const ThermalObservations> thermal;  // may be null
+  std::shared_ptr<const ObjectObservations> objects;   // may be null
+};
 
 struct TrajectoryNode {
   int index = 0;  // processed-reading number, the same across particles
   double stamp_seconds = 0.0;
   Rigid2 pose;
   std::shared_ptr<const LaserScan> scan;
-  std::shared_ptr<const ThermalObservations> thermal;  // may be null
+  NodeReadings readings;
   std::shared_ptr<const TrajectoryNode> parent;
 };
 
@@ -103,9 +111,9 @@ class RbpfSlam {
   // Feeds one scan; `odom_from_robot` is required when options.use_odometry. Returns true
   // when the scan was processed, false when the robot had not moved enough, or an error
   // for an invalid scan (the map is left untouched).
-  // `thermal`: the temperatures fused from this scan, kept on its node.
+  // `readings`: what fusion took from the cameras for this scan, kept on its node.
   StatusOr<bool> AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot,
-                         std::shared_ptr<const ThermalObservations> thermal = nullptr);
+                         NodeReadings readings = {});
 
   int best_particle() const;
   const Particle& particle(int i) const { return particles_[i]; }
@@ -126,7 +134,7 @@ class RbpfSlam {
  private:
   void ProcessParticle(int i, const PreparedScan& prepared, const Rigid2& increment,
                        const std::shared_ptr<const LaserScan>& scan,
-                       const std::shared_ptr<const ThermalObservations>& thermal, int node_index);
+                       const NodeReadings& readings, int node_index);
   void Resample();
 
   SlamOptions options_;

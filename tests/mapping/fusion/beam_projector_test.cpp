@@ -126,11 +126,11 @@ TEST_CASE("The temperature layer is rebuilt from a trajectory's readings at that
   auto readings = std::make_shared<const ThermalObservations>(ThermalObservations{{{2.0f, 0.0f}, 95.0f}});
   auto first = std::make_shared<TrajectoryNode>();
   first->pose = Rigid2{0.0, 0.0, 0.0};
-  first->thermal = readings;
+  first->readings.thermal = readings;
   auto second = std::make_shared<TrajectoryNode>();
   second->index = 1;
   second->pose = Rigid2{1.0, 0.0, 0.0};
-  second->thermal = readings;
+  second->readings.thermal = readings;
   second->parent = first;
   const TemperatureGrid layer = BuildTemperatureLayer(second.get(), 0.05, {});
   CHECK(layer.Get(layer.CellOf({2.01, 0.01})).celsius == 95.0f);

@@ -36,7 +36,7 @@ TEST_CASE("Mapped wall temperatures match the world within 2 C, and the hot wall
                                       BeamProjector::CameraFromLaser(options.thermal.mounting, scan->robot_from_laser), {});
         thermal = std::make_shared<const ThermalObservations>(FuseThermal(*scan, *frame, projector));
       }
-      REQUIRE(slam.AddScan(*scan, scan->odom_from_robot, thermal).ok());
+      REQUIRE(slam.AddScan(*scan, scan->odom_from_robot, NodeReadings{thermal, nullptr}).ok());
       truth.push_back({scan->stamp_seconds, simulator.true_pose()});
       estimates.push_back({slam.latest_node_index(), slam.latest_node_from_robot()});
     }
