@@ -1,11 +1,16 @@
 #include "cli/live_mapper.h"
 
+#include <cmath>
+
+#include "mapping/fusion/object_fusion.h"
+
 namespace richmap::cli {
 
 LiveMapper::LiveMapper(const SlamOptions& options, std::optional<ThermalCameraSetup> thermal,
-                       const TemperatureLayerOptions& temperature)
+                       std::optional<ThermalCameraSetup> visible, const TemperatureLayerOptions& temperature)
     : options_(options),
       thermal_(std::move(thermal)),
+      visible_(std::move(visible)),
       temperature_options_(temperature),
       pool_(0),
       slam_(options, [this](int n, const std::function<void(int)>& body) { pool_.For(n, body); }) {
@@ -34,6 +39,14 @@ void LiveMapper::Run() {
       odometry_ = odom->odom_from_robot;
       continue;
     }
+    if (const auto* camera = std::get_if<CameraFrame>(&*message)) {
+      StatusOr<std::vector<Detection>> checked = CheckDetections(camera->detections, camera->width, camera->height);
+      if (checked.ok()) {
+        detections_ = std::move(checked).value();
+        detections_stamp_ = camera->stamp_seconds;
+      }
+      continue;
+    }
     if (auto* frame = std::get_if<ThermalFrame>(&*message)) {
       thermal_frames_.Add(std::make_shared<const ThermalFrame>(std::move(*frame)));
       continue;
@@ -49,14 +62,23 @@ void LiveMapper::Run() {
         thermal = std::make_shared<const ThermalObservations>(FuseThermal(*scan, *frame, projector));
       }
     }
+    std::shared_ptr<const ObjectObservations> objects;
+    if (visible_ && std::abs(scan->stamp_seconds - detections_stamp_) <= 0.05) {
+      const BeamProjector projector(CameraModel(visible_->intrinsics),
+                                    BeamProjector::CameraFromLaser(visible_->robot_from_camera, scan->robot_from_laser), {});
+      objects = std::make_shared<const ObjectObservations>(FuseObjects(*scan, detections_, projector));
+    }
     std::optional<Rigid2> odometry = scan->odom_from_robot ? scan->odom_from_robot : odometry_;
-    StatusOr<bool> processed = slam_.AddScan(*scan, options_.use_odometry ? odometry : std::nullopt, NodeReadings{thermal, nullptr});
+    StatusOr<bool> processed =
+        slam_.AddScan(*scan, options_.use_odometry ? odometry : std::nullopt, NodeReadings{thermal, objects});
     if (!processed.ok()) continue;  // counted in the statistics; the map is untouched
     const Particle& best = slam_.particle(slam_.best_particle());
     // Rebuilt from the best trajectory's readings, so it moves with the best particle.
-    TemperatureGrid temperature = *processed || !latest_
-                                      ? BuildTemperatureLayer(best.node.get(), options_.resolution_meters, temperature_options_)
-                                      : latest_->temperature;
+    const bool rebuild = *processed || !latest_;
+    TemperatureGrid temperature = rebuild ? BuildTemperatureLayer(best.node.get(), options_.resolution_meters, temperature_options_)
+                                          : latest_->temperature;
+    std::vector<ObjectInstance> instances =
+        rebuild ? ExtractInstances(BuildObjectLayer(best.node.get(), options_.resolution_meters, {}), {}) : latest_->objects;
     // The latest estimate: the best particle's newest node composed with the motion since.
     const Rigid2 pose = best.pose * slam_.latest_node_from_robot();
     std::lock_guard<std::mutex> lock(mutex_);
@@ -70,6 +92,7 @@ void LiveMapper::Run() {
     snapshot->stamp_seconds = scan->stamp_seconds;
     snapshot->occupancy = best.grid;  // shares tiles; the mapper's next write clones them
     snapshot->temperature = std::move(temperature);
+    snapshot->objects = std::move(instances);
     snapshot->map_from_robot = pose;
     snapshot->path_meters = path_;
     snapshot->scans = slam_.statistics().scans;

@@ -17,7 +17,8 @@
 
 namespace richmap::cli {
 
-// Where the thermal camera is, for fusing its frames into the map (none: no temperature).
+// Where a camera is, for fusing its frames into the map (thermal: temperatures; visible:
+// detections). None: that layer stays empty.
 struct ThermalCameraSetup {
   CameraIntrinsics intrinsics;
   Mounting robot_from_camera;
@@ -26,7 +27,7 @@ struct ThermalCameraSetup {
 class LiveMapper {
  public:
   LiveMapper(const SlamOptions& options, std::optional<ThermalCameraSetup> thermal,
-             const TemperatureLayerOptions& temperature);
+             std::optional<ThermalCameraSetup> visible, const TemperatureLayerOptions& temperature);
   ~LiveMapper();
 
   // From any thread: laser scans, odometry and thermal frames.
@@ -42,6 +43,10 @@ class LiveMapper {
 
   SlamOptions options_;
   std::optional<ThermalCameraSetup> thermal_;
+  std::optional<ThermalCameraSetup> visible_;
+  // The latest camera frame's boxes and stamp; used for scans within 50 ms of it.
+  std::vector<Detection> detections_;
+  double detections_stamp_ = -1e9;
   TemperatureLayerOptions temperature_options_;
   ThermalFrameBuffer thermal_frames_;
   ThreadPool pool_;

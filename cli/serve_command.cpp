@@ -80,8 +80,8 @@ int RunServe(const std::vector<std::string>& args) {
   }
 
   std::unique_ptr<SensorSource> source;
-  CameraIntrinsics thermal_intrinsics;
-  Mounting thermal_mounting;
+  CameraIntrinsics thermal_intrinsics, visible_intrinsics;
+  Mounting thermal_mounting, visible_mounting;
   sim::SimulatorSource* simulator_source = nullptr;
   std::string source_description;
   if (!flags.GetString("replay").empty()) {
@@ -116,6 +116,8 @@ int RunServe(const std::vector<std::string>& args) {
     source_description = "simulated world '" + world->name + "'";
     thermal_intrinsics = options->thermal.intrinsics;
     thermal_mounting = options->thermal.mounting;
+    visible_intrinsics = options->camera.intrinsics;
+    visible_mounting = options->camera.mounting;
     auto simulator = std::make_unique<sim::Simulator>(std::move(world).value(), *options,
                                                       static_cast<std::uint64_t>(flags.GetInt("seed")));
     sim::SimulatorSourceOptions source_options;
@@ -175,9 +177,12 @@ int RunServe(const std::vector<std::string>& args) {
     return 2;
   }
   // The thermal camera's place: the simulator's; a replayed log has none.
-  std::optional<ThermalCameraSetup> thermal_setup;
-  if (simulator_source != nullptr) thermal_setup = ThermalCameraSetup{thermal_intrinsics, thermal_mounting};
-  LiveMapper mapper(slam_options, thermal_setup, TemperatureLayerOptions{});
+  std::optional<ThermalCameraSetup> thermal_setup, visible_setup;
+  if (simulator_source != nullptr) {
+    thermal_setup = ThermalCameraSetup{thermal_intrinsics, thermal_mounting};
+    visible_setup = ThermalCameraSetup{visible_intrinsics, visible_mounting};
+  }
+  LiveMapper mapper(slam_options, thermal_setup, visible_setup, TemperatureLayerOptions{});
 
   server::LiveSources live;
   live.snapshot = [&mapper] { return mapper.Latest(); };
@@ -200,6 +205,13 @@ int RunServe(const std::vector<std::string>& args) {
       j["mapper"] = {{"scans", snap->scans}, {"processed", snap->processed}, {"particles", snap->particles},
                      {"neff", snap->neff}, {"dropped", mapper.dropped()}, {"map_version", snap->version}};
       j["path"] = path;
+      nlohmann::json objects = nlohmann::json::array();
+      for (const ObjectInstance& o : snap->objects) {
+        objects.push_back({{"class", ToString(o.object_class)}, {"x_meters", o.position_meters.x()},
+                           {"y_meters", o.position_meters.y()}, {"extent_meters", o.extent_meters},
+                           {"confidence", o.confidence}});
+      }
+      j["objects"] = objects;
     }
     return j;
   };
@@ -254,6 +266,11 @@ int RunServe(const std::vector<std::string>& args) {
       // The camera's own JPEG, framed once for every viewer.
       server.PublishVideo(0, std::make_shared<const std::vector<std::uint8_t>>(server::EncodeVideoMessage(
                                  server::Feed::kVisible, frame->stamp_seconds, frame->width, frame->height, 0, 0, *frame->jpeg)));
+      if (!frame->detections.empty()) {
+        CameraFrame boxes_only = *frame;  // the mapper needs the boxes, not the pixels
+        boxes_only.jpeg.reset();
+        mapper.Push(std::move(boxes_only));
+      }
     }
   });
   if (!started.ok()) {

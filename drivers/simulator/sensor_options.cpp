@@ -191,6 +191,7 @@ StatusOr<SimulatorOptions> ParseSimulatorOptionsJson(const std::string& json_tex
       b.BindIntrinsics(&o.camera.intrinsics);
       b.Bind("rate_hz", &o.camera.rate_hz);
       b.Bind("jpeg_quality", &o.camera.jpeg_quality);
+      b.Bind("ground_truth_detections", &o.camera.ground_truth_detections);
     }
     {
       Binder b = top.Child("odometry");

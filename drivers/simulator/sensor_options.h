@@ -46,6 +46,9 @@ struct VisibleCameraOptions {
   CameraIntrinsics intrinsics = DefaultIntrinsics();
   double rate_hz = 30.0;
   int jpeg_quality = 80;
+  // Attach the ground-truth boxes of the objects in view to each frame, standing in for a
+  // trained detector (the thesis's cascade) until one is trained for our objects.
+  bool ground_truth_detections = true;
 
   static CameraIntrinsics DefaultIntrinsics() {
     CameraIntrinsics k =

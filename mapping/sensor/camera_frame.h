@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 
 #include "mapping/common/status.h"
+#include "mapping/detection/object_detector.h"
 
 namespace richmap {
 
@@ -19,6 +20,9 @@ struct CameraFrame {
   int width = 0;   // as announced by the source; checked against the JPEG on decode
   int height = 0;
   std::shared_ptr<const std::vector<std::uint8_t>> jpeg;
+  // Boxes that came with the frame — from a camera that detects on board, or the simulator's
+  // ground truth; empty when a detector must run on the pixels.
+  std::vector<Detection> detections;
 };
 
 // Decodes to 8-bit BGR. A corrupt or truncated JPEG, or one whose size differs from the

@@ -18,9 +18,10 @@ HttpResponse ApiRouter::Handle(const HttpRequest& request) const {
     r.headers.emplace_back("Cache-Control", "no-store");
     return r;
   }
-  if (path == "/api/v1/map" || path.rfind("/api/v1/map/", 0) == 0 || path == "/api/v1/trajectory") {
+  if (path == "/api/v1/map" || path.rfind("/api/v1/map/", 0) == 0 || path == "/api/v1/trajectory" ||
+      path == "/api/v1/objects") {
     if (request.method != "GET") return JsonError(405, "GET only");
-    const bool export_request = path != "/api/v1/map" && path != "/api/v1/trajectory";
+    const bool export_request = path.rfind("/api/v1/map/", 0) == 0;
     if (!Authorize(request, export_request ? Role::kCommander : Role::kViewer)) return JsonError(403, "forbidden");
     SnapshotPtr snapshot = snapshot_ ? snapshot_() : nullptr;
     if (!snapshot) return JsonError(503, "no map yet");
@@ -31,6 +32,17 @@ HttpResponse ApiRouter::Handle(const HttpRequest& request) const {
 
 HttpResponse ApiRouter::MapRequest(const std::string& path, const MapSnapshot& snapshot) const {
   constexpr std::uint8_t kUnknownGrey = 205;  // map_server's unknown
+  if (path == "/api/v1/objects") {
+    nlohmann::json objects = nlohmann::json::array();
+    for (const ObjectInstance& o : snapshot.objects) {
+      objects.push_back({{"class", ToString(o.object_class)}, {"x_meters", o.position_meters.x()},
+                         {"y_meters", o.position_meters.y()}, {"extent_meters", o.extent_meters},
+                         {"confidence", o.confidence}, {"cells", o.cells}});
+    }
+    HttpResponse r;
+    r.body = nlohmann::json{{"frame", "map"}, {"version", snapshot.version}, {"objects", objects}}.dump();
+    return r;
+  }
   if (path == "/api/v1/trajectory") {
     nlohmann::json poses = nlohmann::json::array();
     for (const auto& p : snapshot.path_meters) poses.push_back({p.x(), p.y()});

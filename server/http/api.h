@@ -2,7 +2,7 @@
 // ApiRouter: routes /api/v1/* to their handlers and everything else to the console's
 // static files. Endpoints: status; map (metadata); map/occupancy.png (to-scale plan, north
 // up, one pixel a cell); map/occupancy.pgm and map/occupancy.yaml (ROS map_server);
-// trajectory. (feeds/front.mjpg and feeds/thermal.mjpg are streams, served by
+// trajectory; objects (the gas cylinders and extinguishers found). (feeds/front.mjpg and feeds/thermal.mjpg are streams, served by
 // http_server.cpp.) Every request passes through Authorize() first — the one place the
 // security work will check roles (commander: drive, reset, export; viewer: read-only).
 

@@ -10,6 +10,7 @@
 
 #include "mapping/common/rigid2.h"
 #include "mapping/grid/occupancy_grid.h"
+#include "mapping/fusion/object_fusion.h"
 #include "mapping/grid/rich_layers.h"
 
 namespace richmap::server {
@@ -19,6 +20,7 @@ struct MapSnapshot {
   double stamp_seconds = 0.0;
   OccupancyGrid occupancy{0.05};
   TemperatureGrid temperature{0.05};
+  std::vector<ObjectInstance> objects;
   Rigid2 map_from_robot;
   std::vector<Eigen::Vector2d> path_meters;
   int scans = 0, processed = 0, particles = 0;

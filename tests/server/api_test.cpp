@@ -53,6 +53,10 @@ TEST_CASE("The map endpoints export the snapshot to scale, and refuse before the
   InsertScan(scan, Rigid2{}, {}, &snapshot->occupancy);
   snapshot->version = 4;
   snapshot->path_meters = {{0, 0}, {0.5, 0.1}};
+  ObjectInstance cylinder;
+  cylinder.object_class = ObjectClass::kGasCylinder;
+  cylinder.position_meters = {2.0, 1.0};
+  snapshot->objects = {cylinder};
   current = snapshot;
 
   const HttpResponse meta = router.Handle({"GET", "/api/v1/map", ""});
@@ -71,6 +75,10 @@ TEST_CASE("The map endpoints export the snapshot to scale, and refuse before the
   CHECK_THAT(router.Handle({"GET", "/api/v1/map/occupancy.yaml", ""}).body, Catch::Contains("resolution: 0.05"));
   const auto trajectory = nlohmann::json::parse(router.Handle({"GET", "/api/v1/trajectory", ""}).body);
   CHECK(trajectory["poses"].size() == 2);
+  const auto objects = nlohmann::json::parse(router.Handle({"GET", "/api/v1/objects", ""}).body);
+  REQUIRE(objects["objects"].size() == 1);
+  CHECK(objects["objects"][0]["class"] == "gas_cylinder");
+  CHECK(objects["objects"][0]["x_meters"] == 2.0);
   CHECK(router.Handle({"GET", "/api/v1/map/secrets.txt", ""}).status == 404);
   CHECK(router.Handle({"POST", "/api/v1/map", ""}).status == 405);
 }

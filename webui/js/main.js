@@ -5,7 +5,9 @@ import { MapView } from './map_view.js';
 import { Feeds, showConnection, showStatus } from './panels.js';
 import { attachTeleop } from './teleop.js';
 
-const state = { pose: null, path: [], status: null };
+const state = { pose: null, path: [], status: null, objects: [] };
+const knownCylinders = [];  // positions already announced
+const cylinderAlerts = [];
 const tiles = new TileStore();
 const view = new MapView(document.getElementById('map'), tiles, state);
 const feeds = new Feeds();
@@ -21,6 +23,17 @@ const connection = new Connection({
     } else if (message.type === 'status') {
       state.status = message;
       if (message.path) state.path = message.path;
+      if (message.objects) {
+        state.objects = message.objects;
+        // A gas cylinder not within 0.5 m of one announced before is new: alert.
+        for (const o of message.objects) {
+          if (o.class !== 'gas_cylinder') continue;
+          if (knownCylinders.some((k) => Math.hypot(k.x - o.x_meters, k.y - o.y_meters) < 0.5)) continue;
+          knownCylinders.push({ x: o.x_meters, y: o.y_meters });
+          cylinderAlerts.push(`New gas cylinder at (${o.x_meters.toFixed(1)}, ${o.y_meters.toFixed(1)}) m`);
+          refreshAlerts();
+        }
+      }
       showStatus(message);
       view.invalidate();
     } else if (message.type === 'resync') {
@@ -76,12 +89,18 @@ tiles.onTemperature = (tile) => {
     hotTiles.delete(key);
   }
   view.alerts = [...hotTiles.values()];
-  const list = document.getElementById('alerts');
-  list.replaceChildren(...view.alerts.sort((a, b) => b.celsius - a.celsius).slice(0, 8).map((a) => {
+  refreshAlerts();
+};
+
+function refreshAlerts() {
+  const hot = [...view.alerts].sort((a, b) => b.celsius - a.celsius).slice(0, 8)
+    .map((a) => `${a.celsius} °C at (${a.x.toFixed(1)}, ${a.y.toFixed(1)}) m`);
+  const lines = [...cylinderAlerts.slice(-4), ...hot];
+  document.getElementById('alerts').replaceChildren(...lines.map((text) => {
     const li = document.createElement('li');
-    li.textContent = `${a.celsius} °C at (${a.x.toFixed(1)}, ${a.y.toFixed(1)}) m`;
+    li.textContent = text;
     return li;
   }));
-  document.getElementById('alerts-box').hidden = view.alerts.length === 0;
-};
+  document.getElementById('alerts-box').hidden = lines.length === 0;
+}
 attachTeleop(document.getElementById('teleop'), document.getElementById('stick'), (c) => connection.send(c));

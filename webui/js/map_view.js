@@ -10,7 +10,7 @@ export class MapView {
     this.scale = 20;          // pixels per metre
     this.center = { x: 0, y: 0 };  // map point at the canvas centre
     this.follow = true;
-    this.layers = { occupancy: true, temperature: true, robot: true, alerts: true };
+    this.layers = { occupancy: true, temperature: true, objects: true, robot: true, alerts: true };
     this.alerts = [];  // {x, y, celsius}, drawn as rings
     this.pointers = new Map();
     this.onTap = () => {};
@@ -110,6 +110,7 @@ export class MapView {
         g.drawImage(tile.canvas, x0, y0, side + 0.5, side + 0.5);
       }
     }
+    if (this.layers.objects) this.drawObjects(g);
     if (this.layers.alerts) this.drawAlerts(g);
     if (this.layers.robot) this.drawRobot(g);
     this.drawScaleBar();
@@ -143,6 +144,28 @@ export class MapView {
     g.fill();
     g.stroke();
     g.restore();
+  }
+
+  // Gas cylinders: a green disc marked G; extinguishers: a red square marked E.
+  drawObjects(g) {
+    const size = 11 * this.dpr;
+    g.font = `bold ${13 * this.dpr}px system-ui, sans-serif`;
+    g.textAlign = 'center';
+    g.textBaseline = 'middle';
+    for (const o of this.state.objects || []) {
+      const [px, py] = this.toScreen(o.x_meters, o.y_meters);
+      const cylinder = o.class === 'gas_cylinder';
+      g.fillStyle = cylinder ? '#2e7d32' : '#c62828';
+      g.strokeStyle = '#fff';
+      g.lineWidth = 2 * this.dpr;
+      g.beginPath();
+      if (cylinder) g.arc(px, py, size, 0, 2 * Math.PI);
+      else g.rect(px - size, py - size, 2 * size, 2 * size);
+      g.fill();
+      g.stroke();
+      g.fillStyle = '#fff';
+      g.fillText(cylinder ? 'G' : 'E', px, py + this.dpr);
+    }
   }
 
   drawAlerts(g) {
