@@ -6,12 +6,12 @@
 
 namespace richmap::cli {
 
-LiveMapper::LiveMapper(const SlamOptions& options, std::optional<ThermalCameraSetup> thermal,
-                       std::optional<ThermalCameraSetup> visible, const TemperatureLayerOptions& temperature)
+LiveMapper::LiveMapper(const SlamOptions& options, std::optional<CameraSetup> thermal,
+                       std::optional<CameraSetup> visible, const TemperatureLayerOptions& temperature)
     : options_(options),
       thermal_(std::move(thermal)),
       visible_(std::move(visible)),
-      temperature_options_(temperature),
+      layers_(options.resolution_meters, temperature, ObjectLayerOptions{}),
       pool_(0),
       slam_(options, [this](int n, const std::function<void(int)>& body) { pool_.For(n, body); }) {
   thread_ = std::thread([this] { Run(); });
@@ -73,26 +73,23 @@ void LiveMapper::Run() {
         slam_.AddScan(*scan, options_.use_odometry ? odometry : std::nullopt, NodeReadings{thermal, objects});
     if (!processed.ok()) continue;  // counted in the statistics; the map is untouched
     const Particle& best = slam_.particle(slam_.best_particle());
-    // Rebuilt from the best trajectory's readings, so it moves with the best particle.
-    const bool rebuild = *processed || !latest_;
-    TemperatureGrid temperature = rebuild ? BuildTemperatureLayer(best.node.get(), options_.resolution_meters, temperature_options_)
-                                          : latest_->temperature;
-    std::vector<ObjectInstance> instances =
-        rebuild ? ExtractInstances(BuildObjectLayer(best.node.get(), options_.resolution_meters, {}), {}) : latest_->objects;
     // The latest estimate: the best particle's newest node composed with the motion since.
     const Rigid2 pose = best.pose * slam_.latest_node_from_robot();
     std::lock_guard<std::mutex> lock(mutex_);
     pose_ = pose;
     pose_stamp_ = scan->stamp_seconds;
     if (!*processed && latest_) continue;
+    // The rich layers follow the best trajectory: one node's readings while it only grows,
+    // a replay when the best particle changed.
+    layers_.Follow(best.node);
     path_.clear();
     for (const Rigid2& node : slam_.BestTrajectory()) path_.push_back(node.translation());
     auto snapshot = std::make_shared<server::MapSnapshot>();
     snapshot->version = ++version;
     snapshot->stamp_seconds = scan->stamp_seconds;
     snapshot->occupancy = best.grid;  // shares tiles; the mapper's next write clones them
-    snapshot->temperature = std::move(temperature);
-    snapshot->objects = std::move(instances);
+    snapshot->temperature = layers_.temperature();  // shares tiles, like the occupancy
+    snapshot->objects = ExtractInstances(layers_.objects(), {});
     snapshot->map_from_robot = pose;
     snapshot->path_meters = path_;
     snapshot->scans = slam_.statistics().scans;

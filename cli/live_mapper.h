@@ -19,15 +19,15 @@ namespace richmap::cli {
 
 // Where a camera is, for fusing its frames into the map (thermal: temperatures; visible:
 // detections). None: that layer stays empty.
-struct ThermalCameraSetup {
+struct CameraSetup {
   CameraIntrinsics intrinsics;
   Mounting robot_from_camera;
 };
 
 class LiveMapper {
  public:
-  LiveMapper(const SlamOptions& options, std::optional<ThermalCameraSetup> thermal,
-             std::optional<ThermalCameraSetup> visible, const TemperatureLayerOptions& temperature);
+  LiveMapper(const SlamOptions& options, std::optional<CameraSetup> thermal,
+             std::optional<CameraSetup> visible, const TemperatureLayerOptions& temperature);
   ~LiveMapper();
 
   // From any thread: laser scans, odometry and thermal frames.
@@ -42,12 +42,12 @@ class LiveMapper {
   void Run();
 
   SlamOptions options_;
-  std::optional<ThermalCameraSetup> thermal_;
-  std::optional<ThermalCameraSetup> visible_;
+  std::optional<CameraSetup> thermal_;
+  std::optional<CameraSetup> visible_;
   // The latest camera frame's boxes and stamp; used for scans within 50 ms of it.
   std::vector<Detection> detections_;
   double detections_stamp_ = -1e9;
-  TemperatureLayerOptions temperature_options_;
+  TrajectoryLayers layers_;
   ThermalFrameBuffer thermal_frames_;
   ThreadPool pool_;
   RbpfSlam slam_;

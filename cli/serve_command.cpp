@@ -177,10 +177,10 @@ int RunServe(const std::vector<std::string>& args) {
     return 2;
   }
   // The thermal camera's place: the simulator's; a replayed log has none.
-  std::optional<ThermalCameraSetup> thermal_setup, visible_setup;
+  std::optional<CameraSetup> thermal_setup, visible_setup;
   if (simulator_source != nullptr) {
-    thermal_setup = ThermalCameraSetup{thermal_intrinsics, thermal_mounting};
-    visible_setup = ThermalCameraSetup{visible_intrinsics, visible_mounting};
+    thermal_setup = CameraSetup{thermal_intrinsics, thermal_mounting};
+    visible_setup = CameraSetup{visible_intrinsics, visible_mounting};
   }
   LiveMapper mapper(slam_options, thermal_setup, visible_setup, TemperatureLayerOptions{});
 

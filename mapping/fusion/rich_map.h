@@ -1,7 +1,9 @@
 #pragma once
-// The rich layers of one trajectory: rebuilt from the readings kept on its nodes at that
-// trajectory's poses, so when the best particle changes the temperature map moves with it
-// instead of keeping observations placed by a particle that lost.
+// The rich layers of one trajectory: built from the readings kept on its nodes at that
+// trajectory's poses, so when the best particle changes the temperature and object maps move
+// with it instead of keeping observations placed by a particle that lost.
+
+#include <memory>
 
 #include "mapping/fusion/thermal_fusion.h"
 #include "mapping/grid/rich_layers.h"
@@ -9,7 +11,34 @@
 
 namespace richmap {
 
-// Replays every node's thermal observations, oldest first, into a fresh layer.
+// Follows one trajectory as it grows. When the new newest node extends the one followed last,
+// only its readings are inserted; any other change of trajectory (the best particle changed,
+// resampling) replays every node oldest first. Both give the same layers: insertion is a
+// deterministic replay in node order.
+class TrajectoryLayers {
+ public:
+  TrajectoryLayers(double resolution_meters, const TemperatureLayerOptions& temperature,
+                   const ObjectLayerOptions& objects);
+
+  void Follow(const std::shared_ptr<const TrajectoryNode>& newest);
+
+  const TemperatureGrid& temperature() const { return temperature_; }
+  const ObjectGrid& objects() const { return objects_; }
+  int rebuilds() const { return rebuilds_; }
+
+ private:
+  void Insert(const TrajectoryNode& node);
+
+  double resolution_meters_;
+  TemperatureLayerOptions temperature_options_;
+  ObjectLayerOptions object_options_;
+  TemperatureGrid temperature_;
+  ObjectGrid objects_;
+  std::shared_ptr<const TrajectoryNode> followed_;
+  int rebuilds_ = 0;
+};
+
+// One-off builds of a trajectory's layers (tests, offline tools).
 TemperatureGrid BuildTemperatureLayer(const TrajectoryNode* newest, double resolution_meters,
                                       const TemperatureLayerOptions& options);
 ObjectGrid BuildObjectLayer(const TrajectoryNode* newest, double resolution_meters, const ObjectLayerOptions& options);

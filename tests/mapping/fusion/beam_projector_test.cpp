@@ -116,6 +116,7 @@ TEST_CASE("Beams behind the camera, outside the image or without a return projec
 }  // namespace
 }  // namespace richmap
 
+#include "mapping/fusion/object_fusion.h"
 #include "mapping/fusion/rich_map.h"
 
 namespace richmap {
@@ -154,6 +155,47 @@ TEST_CASE("ThermalFrameBuffer returns the frame nearest a scan within the tolera
   CHECK(buffer.Nearest(1.035)->stamp_seconds == 1.04);
   CHECK(buffer.Nearest(1.001)->stamp_seconds == 1.00);
   CHECK(buffer.Nearest(1.2) == nullptr);  // too old: not used
+}
+
+}  // namespace
+}  // namespace richmap
+
+namespace richmap {
+namespace {
+
+TEST_CASE("TrajectoryLayers inserts only the new node while the trajectory grows, and replays when it switches",
+          "[mapping][fusion]") {
+  auto node = [](int index, double x, float celsius, std::shared_ptr<const TrajectoryNode> parent) {
+    auto n = std::make_shared<TrajectoryNode>();
+    n->index = index;
+    n->stamp_seconds = index;
+    n->pose = Rigid2{x, 0.0, 0.0};
+    n->readings.thermal = std::make_shared<const ThermalObservations>(ThermalObservations{{{1.0f, 0.0f}, celsius}});
+    n->readings.objects = std::make_shared<const ObjectObservations>(
+        ObjectObservations{{{1.0f, 0.5f}, ObjectClass::kGasCylinder}});
+    n->parent = std::move(parent);
+    return std::shared_ptr<const TrajectoryNode>(n);
+  };
+  const auto a = node(0, 0.0, 20.0f, nullptr);
+  const auto b = node(1, 0.0, 200.0f, a);
+  const auto c = node(2, 0.5, 50.0f, b);
+  TrajectoryLayers layers(0.05, {}, {});
+  layers.Follow(a);
+  layers.Follow(b);
+  layers.Follow(c);
+  CHECK(layers.rebuilds() == 1);  // only the first
+  const TemperatureGrid replayed = BuildTemperatureLayer(c.get(), 0.05, {});
+  for (const Eigen::Vector2d p : {Eigen::Vector2d(1.01, 0.01), Eigen::Vector2d(1.51, 0.01)}) {
+    CHECK(layers.temperature().Get(layers.temperature().CellOf(p)).celsius == replayed.Get(replayed.CellOf(p)).celsius);
+  }
+  CHECK(layers.objects().Get(layers.objects().CellOf({1.51, 0.51})).hits ==
+        BuildObjectLayer(c.get(), 0.05, {}).Get(layers.objects().CellOf({1.51, 0.51})).hits);
+  // Another particle's trajectory: replayed from scratch, the old one's readings gone.
+  const auto other = node(2, 3.0, 70.0f, a);
+  layers.Follow(other);
+  CHECK(layers.rebuilds() == 2);
+  CHECK_FALSE(layers.temperature().Get(layers.temperature().CellOf({1.51, 0.01})).known());
+  CHECK(layers.temperature().Get(layers.temperature().CellOf({4.01, 0.01})).celsius == 70.0f);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "mapping/evaluation/trajectory_metrics.h"
 #include "mapping/fusion/object_fusion.h"
 #include "mapping/fusion/rich_map.h"
+#include "tests/support/estimate_recorder.h"
 
 namespace richmap {
 namespace {
@@ -26,8 +27,7 @@ TEST_CASE("Every object the robot saw becomes one instance near its true positio
   std::vector<Detection> detections;
   double detections_stamp = -1.0;
   std::map<int, int> views;  // object index -> frames that showed it well
-  std::vector<StampedPose> truth;
-  std::vector<std::pair<int, Rigid2>> estimates;
+  testing::EstimateRecorder recorder;
   while (simulator.now_seconds() < 150.0) {
     for (auto& m : simulator.Step()) {
       if (const auto* frame = std::get_if<CameraFrame>(&m)) {
@@ -44,14 +44,10 @@ TEST_CASE("Every object the robot saw becomes one instance near its true positio
         readings.objects = std::make_shared<const ObjectObservations>(FuseObjects(*scan, detections, projector));
       }
       REQUIRE(slam.AddScan(*scan, scan->odom_from_robot, readings).ok());
-      truth.push_back({scan->stamp_seconds, simulator.true_pose()});
-      estimates.push_back({slam.latest_node_index(), slam.latest_node_from_robot()});
+      recorder.Record(scan->stamp_seconds, simulator.true_pose(), slam);
     }
   }
-  const std::vector<Rigid2> nodes = slam.BestTrajectory();
-  std::vector<StampedPose> estimate;
-  for (std::size_t i = 0; i < truth.size(); ++i) estimate.push_back({truth[i].stamp_seconds, nodes[estimates[i].first] * estimates[i].second});
-  const Rigid2 truth_from_map = EvaluateAbsolute(estimate, truth, 1e-6).truth_from_estimate;
+  const Rigid2 truth_from_map = recorder.Absolute(slam).truth_from_estimate;
   const Particle& best = slam.particle(slam.best_particle());
   const ObjectGrid layer = BuildObjectLayer(best.node.get(), slam_options.resolution_meters, {});
   const std::vector<ObjectInstance> instances = ExtractInstances(layer, {});
@@ -78,7 +74,6 @@ TEST_CASE("Every object the robot saw becomes one instance near its true positio
   int seen = 0;
   for (std::size_t o = 0; o < world.objects.size(); ++o) {
     const Eigen::Vector2d in_map = truth_from_map.inverse() * world.objects[o].position_meters;
-    const ObjectCell& c = layer.Get(layer.CellOf(in_map));
     bool looked_at = false;
     for (int dy = -4; dy <= 4 && !looked_at; ++dy) {
       for (int dx = -4; dx <= 4 && !looked_at; ++dx) {
@@ -86,7 +81,6 @@ TEST_CASE("Every object the robot saw becomes one instance near its true positio
         looked_at = n.hits >= 3.0f;
       }
     }
-    (void)c;
     if (!looked_at) continue;
     ++seen;
     INFO(world.objects[o].id);

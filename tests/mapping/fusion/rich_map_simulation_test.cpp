@@ -6,6 +6,7 @@
 #include "drivers/simulator/simulator.h"
 #include "mapping/evaluation/trajectory_metrics.h"
 #include "mapping/fusion/rich_map.h"
+#include "tests/support/estimate_recorder.h"
 
 namespace richmap {
 namespace {
@@ -19,8 +20,7 @@ TEST_CASE("Mapped wall temperatures match the world within 2 C, and the hot wall
   slam_options.particles = 8;
   RbpfSlam slam(slam_options);
   ThermalFrameBuffer frames;
-  std::vector<StampedPose> truth, estimate_stamps;
-  std::vector<std::pair<int, Rigid2>> estimates;
+  testing::EstimateRecorder recorder;
   // 75 s: the tour reaches the hall's east wall after it heated to 90 C (40-50 s).
   while (simulator.now_seconds() < 75.0) {
     for (auto& m : simulator.Step()) {
@@ -37,16 +37,10 @@ TEST_CASE("Mapped wall temperatures match the world within 2 C, and the hot wall
         thermal = std::make_shared<const ThermalObservations>(FuseThermal(*scan, *frame, projector));
       }
       REQUIRE(slam.AddScan(*scan, scan->odom_from_robot, NodeReadings{thermal, nullptr}).ok());
-      truth.push_back({scan->stamp_seconds, simulator.true_pose()});
-      estimates.push_back({slam.latest_node_index(), slam.latest_node_from_robot()});
+      recorder.Record(scan->stamp_seconds, simulator.true_pose(), slam);
     }
   }
-  const std::vector<Rigid2> nodes = slam.BestTrajectory();
-  std::vector<StampedPose> estimate;
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    estimate.push_back({truth[i].stamp_seconds, nodes[estimates[i].first] * estimates[i].second});
-  }
-  const Rigid2 truth_from_map = EvaluateAbsolute(estimate, truth, 1e-6).truth_from_estimate;
+  const Rigid2 truth_from_map = recorder.Absolute(slam).truth_from_estimate;
   const Particle& best = slam.particle(slam.best_particle());
   const TemperatureGrid layer = BuildTemperatureLayer(best.node.get(), slam_options.resolution_meters, {});
 

@@ -5,6 +5,7 @@
 #include "drivers/simulator/simulator.h"
 #include "mapping/evaluation/trajectory_metrics.h"
 #include "mapping/slam/rbpf_slam.h"
+#include "tests/support/estimate_recorder.h"
 
 namespace richmap {
 namespace {
@@ -23,8 +24,7 @@ Run MapWarehouse(bool with_odometry, double seconds) {
   options.particles = 8;
   options.use_odometry = with_odometry;
   RbpfSlam slam(options);
-  std::vector<StampedPose> truth;
-  std::vector<std::pair<double, std::pair<int, Rigid2>>> estimates;
+  testing::EstimateRecorder recorder;
   while (simulator.now_seconds() < seconds) {
     for (const auto& m : simulator.Step()) {
       const auto* scan = std::get_if<LaserScan>(&m);
@@ -32,15 +32,11 @@ Run MapWarehouse(bool with_odometry, double seconds) {
       // A tenth of the scans keeps the test quick; 4 Hz is still ample for a 0.5 m/s robot.
       if (static_cast<int>(std::lround(scan->stamp_seconds * 40)) % 10 != 0) continue;
       REQUIRE(slam.AddScan(*scan, scan->odom_from_robot).ok());
-      truth.push_back({scan->stamp_seconds, simulator.true_pose()});
-      estimates.push_back({scan->stamp_seconds, {slam.latest_node_index(), slam.latest_node_from_robot()}});
+      recorder.Record(scan->stamp_seconds, simulator.true_pose(), slam);
     }
   }
-  const std::vector<Rigid2> nodes = slam.BestTrajectory();
-  std::vector<StampedPose> estimate;
-  for (const auto& [stamp, e] : estimates) estimate.push_back({stamp, nodes[e.first] * e.second});
   Run run;
-  run.absolute = EvaluateAbsolute(estimate, truth, 1e-6);
+  run.absolute = recorder.Absolute(slam);
 
   // Map agreement, in the estimate's frame aligned to the truth.
   const sim::TrueOccupancyGrid true_grid = simulator.TrueOccupancy(0.05);
