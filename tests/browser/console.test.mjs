@@ -84,7 +84,7 @@ test('the temperature layer arrives and toggles', async () => {
 test('both camera feeds show frames', async () => {
   await page.waitForFunction(() => Number(document.querySelector('#feed-visible img').dataset.frames || 0) >= 3);
   await page.waitForFunction(() => Number(document.querySelector('#feed-thermal img').dataset.frames || 0) >= 3);
-  const sizes = await page.evaluate(() => [...document.querySelectorAll('.feed img')].map((i) => i.naturalWidth));
+  const sizes = await page.evaluate(() => [...document.querySelectorAll('.feed img')].map((i) => Number(i.dataset.width)));
   assert.deepEqual(sizes, [1280, 320]);
 });
 

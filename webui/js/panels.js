@@ -56,6 +56,8 @@ export class Feeds {
     img.dataset.busy = '1';
     const url = URL.createObjectURL(blob);
     img.onload = img.onerror = () => {
+      // The size of the last frame shown; naturalWidth reads 0 while the next one loads.
+      if (img.naturalWidth > 0) img.dataset.width = String(img.naturalWidth);
       URL.revokeObjectURL(url);
       img.dataset.busy = '0';
       img.dataset.frames = String(Number(img.dataset.frames || 0) + 1);
