@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "mapping/calibration/calibration_file.h"
 #include "mapping/common/status.h"
 #include "mapping/evaluation/trajectory_metrics.h"
 
@@ -24,6 +25,13 @@ inline StatusOr<std::vector<StampedPose>> LoadTrajectoryFile(const std::string& 
   StatusOr<std::string> text = ReadTextFile(path);
   if (!text.ok()) return text.status();
   return ParseTrajectory(*text, path);
+}
+
+// A camera calibration file (YAML or JSON); errors name the file and the bad key.
+inline StatusOr<RigCalibration> LoadCalibrationFile(const std::string& path) {
+  StatusOr<std::string> text = ReadTextFile(path);
+  if (!text.ok()) return text.status();
+  return ParseCalibration(*text, path);
 }
 
 }  // namespace richmap::cli

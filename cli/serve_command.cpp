@@ -10,6 +10,7 @@
 #include "cli/live_mapper.h"
 #include "mapping/sensor/jpeg_codec.h"
 #include "server/video/video_frame.h"
+#include "cli/file_text.h"
 #include "cli/flags.h"
 #include "drivers/replay/replay_source.h"
 #include "drivers/simulator/simulator_source.h"
@@ -73,6 +74,7 @@ int RunServe(const std::vector<std::string>& args) {
   flags.Double("tile-rate", 5.0, "map tile updates per second to each viewer (coalesced)");
   flags.Double("thermal-min", 0.0, "thermal feed palette: C at the cold end");
   flags.Double("thermal-max", 150.0, "thermal feed palette: C at the hot end");
+  flags.String("calibration", "", "camera calibration YAML/JSON (docs/calibration-format.md); default: the simulator's own");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
   if (flags.WasGiven("sim") && flags.WasGiven("replay")) {
     std::cerr << "serve: give --sim or --replay, not both\n";
@@ -80,8 +82,7 @@ int RunServe(const std::vector<std::string>& args) {
   }
 
   std::unique_ptr<SensorSource> source;
-  CameraIntrinsics thermal_intrinsics, visible_intrinsics;
-  Mounting thermal_mounting, visible_mounting;
+  RigCalibration calibration;  // the simulator's own; a replayed log's comes from --calibration
   sim::SimulatorSource* simulator_source = nullptr;
   std::string source_description;
   if (!flags.GetString("replay").empty()) {
@@ -114,10 +115,7 @@ int RunServe(const std::vector<std::string>& args) {
       return 1;
     }
     source_description = "simulated world '" + world->name + "'";
-    thermal_intrinsics = options->thermal.intrinsics;
-    thermal_mounting = options->thermal.mounting;
-    visible_intrinsics = options->camera.intrinsics;
-    visible_mounting = options->camera.mounting;
+    calibration = sim::TrueCalibration(*options);
     auto simulator = std::make_unique<sim::Simulator>(std::move(world).value(), *options,
                                                       static_cast<std::uint64_t>(flags.GetInt("seed")));
     sim::SimulatorSourceOptions source_options;
@@ -176,13 +174,23 @@ int RunServe(const std::vector<std::string>& args) {
     std::cerr << "serve: --thermal-max must be above --thermal-min\n";
     return 2;
   }
-  // The thermal camera's place: the simulator's; a replayed log has none.
-  std::optional<CameraSetup> thermal_setup, visible_setup;
-  if (simulator_source != nullptr) {
-    thermal_setup = CameraSetup{thermal_intrinsics, thermal_mounting};
-    visible_setup = CameraSetup{visible_intrinsics, visible_mounting};
+  if (!flags.GetString("calibration").empty()) {
+    StatusOr<RigCalibration> loaded = LoadCalibrationFile(flags.GetString("calibration"));
+    if (!loaded.ok()) {
+      std::cerr << "serve: " << loaded.status().message() << "\n";
+      return 1;
+    }
+    calibration = *loaded;
   }
-  LiveMapper mapper(slam_options, thermal_setup, visible_setup, TemperatureLayerOptions{});
+  RichMapperOptions mapper_options;
+  mapper_options.slam = slam_options;
+  mapper_options.thermal = calibration.thermal;
+  mapper_options.visible = calibration.visible;
+  if (Status s = mapper_options.Validate(); !s.ok()) {
+    std::cerr << "serve: " << s.message() << "\n";
+    return 2;
+  }
+  LiveMapper mapper(mapper_options);
 
   server::LiveSources live;
   live.snapshot = [&mapper] { return mapper.Latest(); };
@@ -204,14 +212,13 @@ int RunServe(const std::vector<std::string>& args) {
       }
       j["mapper"] = {{"scans", snap->scans}, {"processed", snap->processed}, {"particles", snap->particles},
                      {"neff", snap->neff}, {"dropped", mapper.dropped()}, {"map_version", snap->version}};
+      const InputErrors refused = mapper.errors();
+      j["mapper"]["refused"] = {{"scans", refused.scans}, {"odometry", refused.odometry},
+                                {"thermal_frames", refused.thermal_frames}, {"camera_frames", refused.camera_frames},
+                                {"last_error", refused.last_error}};
+      j["removed_objects"] = server::RemovedObjectsJson(snap->removed_objects);
       j["path"] = path;
-      nlohmann::json objects = nlohmann::json::array();
-      for (const ObjectInstance& o : snap->objects) {
-        objects.push_back({{"class", ToString(o.object_class)}, {"x_meters", o.position_meters.x()},
-                           {"y_meters", o.position_meters.y()}, {"extent_meters", o.extent_meters},
-                           {"confidence", o.confidence}});
-      }
-      j["objects"] = objects;
+      j["objects"] = server::ObjectsJson(snap->objects);
     }
     return j;
   };
@@ -266,7 +273,7 @@ int RunServe(const std::vector<std::string>& args) {
       // The camera's own JPEG, framed once for every viewer.
       server.PublishVideo(0, std::make_shared<const std::vector<std::uint8_t>>(server::EncodeVideoMessage(
                                  server::Feed::kVisible, frame->stamp_seconds, frame->width, frame->height, 0, 0, *frame->jpeg)));
-      if (!frame->detections.empty()) {
+      if (frame->has_detections) {
         CameraFrame boxes_only = *frame;  // the mapper needs the boxes, not the pixels
         boxes_only.jpeg.reset();
         mapper.Push(std::move(boxes_only));

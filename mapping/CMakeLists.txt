@@ -9,6 +9,7 @@ add_library(richmap_mapping STATIC
   sensor/sensor_source.cpp
   sensor/sensor_health.cpp
   calibration/camera_model.cpp
+  calibration/calibration_file.cpp
   evaluation/trajectory_metrics.cpp
   grid/occupancy_grid.cpp
   grid/rich_layers.cpp
@@ -17,6 +18,7 @@ add_library(richmap_mapping STATIC
   fusion/thermal_fusion.cpp
   fusion/rich_map.cpp
   fusion/object_fusion.cpp
+  fusion/rich_mapper.cpp
   slam/motion_model.cpp
   slam/scan_matcher.cpp
   slam/correlative_matcher.cpp

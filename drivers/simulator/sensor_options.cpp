@@ -210,4 +210,17 @@ StatusOr<SimulatorOptions> ParseSimulatorOptionsJson(const std::string& json_tex
   return o;
 }
 
+RigCalibration TrueCalibration(const SimulatorOptions& options) {
+  RigCalibration rig;
+  if (options.thermal.enabled) {
+    rig.thermal = CameraCalibration::FromMountings(options.thermal.intrinsics, options.thermal.mounting,
+                                                   options.laser.mounting);
+  }
+  if (options.camera.enabled) {
+    rig.visible = CameraCalibration::FromMountings(options.camera.intrinsics, options.camera.mounting,
+                                                   options.laser.mounting);
+  }
+  return rig;
+}
+
 }  // namespace richmap::sim

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "mapping/calibration/calibration_file.h"
 #include "mapping/calibration/camera_model.h"
 #include "mapping/common/rigid3.h"
 #include "mapping/common/status.h"
@@ -73,6 +74,10 @@ struct SimulatorOptions {
 
   Status Validate() const;
 };
+
+// The simulated cameras' exact calibration against the laser (enabled cameras only): what a
+// perfect Zhang & Pless calibration of this rig would give.
+RigCalibration TrueCalibration(const SimulatorOptions& options);
 
 // Reads options from JSON (config/simulator.json's "simulator" object); keys not given keep
 // their defaults, unknown keys are errors so a typo fails at start-up.

@@ -164,7 +164,10 @@ std::vector<SensorMessage> Simulator::Step() {
       frame.width = bgr.cols;
       frame.height = bgr.rows;
       frame.jpeg = std::make_shared<const std::vector<std::uint8_t>>(std::move(jpeg).value());
-      if (options_.camera.ground_truth_detections) frame.detections = last_camera_detections_;
+      if (options_.camera.ground_truth_detections) {
+        frame.has_detections = true;
+        frame.detections = last_camera_detections_;
+      }
       messages.emplace_back(std::move(frame));
     }
   }

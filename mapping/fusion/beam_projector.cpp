@@ -1,5 +1,7 @@
 #include "mapping/fusion/beam_projector.h"
 
+#include "mapping/calibration/calibration_file.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -18,9 +20,8 @@ Status BeamProjectorOptions::Validate() const {
 }
 
 Eigen::Isometry3d BeamProjector::CameraFromLaser(const Mounting& robot_from_camera_body, const Mounting& robot_from_laser) {
-  Eigen::Isometry3d robot_from_optical = robot_from_camera_body.RobotFromSensor();
-  robot_from_optical.linear() = robot_from_optical.linear() * OpticalFromBody().transpose();
-  return robot_from_optical.inverse() * robot_from_laser.RobotFromSensor();
+  return CameraCalibration::FromMountings(CameraIntrinsics{}, robot_from_camera_body, robot_from_laser)
+      .camera_from_laser;
 }
 
 BeamProjector::BeamProjector(const CameraModel& camera, const Eigen::Isometry3d& camera_from_laser,

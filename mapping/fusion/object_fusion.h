@@ -30,6 +30,10 @@ struct ObjectInstance {
   double extent_meters = 0.0;                                 // largest distance of a cell from it
   double confidence = 0.0;                                    // mean object probability of its cells
   int cells = 0;
+  // Set by InstanceTracker (rich_mapper.h); 0 for a bare extraction.
+  int id = 0;
+  double first_seen_seconds = 0.0;  // when it was first confirmed
+  double last_seen_seconds = 0.0;   // the latest scan with a beam flagged on it
 };
 
 struct InstanceOptions {

@@ -19,23 +19,4 @@ ThermalObservations FuseThermal(const LaserScan& scan, const ThermalFrame& frame
   return observations;
 }
 
-void ThermalFrameBuffer::Add(std::shared_ptr<const ThermalFrame> frame) {
-  if (!frame) return;
-  if (frames_.size() == capacity_) frames_.erase(frames_.begin());  // the oldest goes
-  frames_.push_back(std::move(frame));
-}
-
-std::shared_ptr<const ThermalFrame> ThermalFrameBuffer::Nearest(double stamp_seconds) const {
-  std::shared_ptr<const ThermalFrame> best;
-  double best_dt = tolerance_seconds_;
-  for (const auto& f : frames_) {
-    const double dt = std::abs(f->stamp_seconds - stamp_seconds);
-    if (dt <= best_dt) {
-      best_dt = dt;
-      best = f;
-    }
-  }
-  return best;
-}
-
 }  // namespace richmap

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "mapping/fusion/beam_projector.h"
+#include "mapping/fusion/nearest_in_time.h"
 #include "mapping/sensor/laser_scan.h"
 #include "mapping/sensor/thermal_frame.h"
 
@@ -25,20 +26,6 @@ using ThermalObservations = std::vector<ThermalObservation>;
 // temperature; beams without one are left out.
 ThermalObservations FuseThermal(const LaserScan& scan, const ThermalFrame& frame, const BeamProjector& projector);
 
-// Keeps the last few thermal frames and finds the one nearest a scan's stamp: scans, thermal
-// frames and camera frames come at different rates (40, 25, 30 Hz) and may arrive out of order.
-class ThermalFrameBuffer {
- public:
-  explicit ThermalFrameBuffer(double tolerance_seconds = 0.03, std::size_t capacity = 8)
-      : tolerance_seconds_(tolerance_seconds), capacity_(capacity) {}
-  void Add(std::shared_ptr<const ThermalFrame> frame);
-  // nullptr when no frame lies within the tolerance of the stamp.
-  std::shared_ptr<const ThermalFrame> Nearest(double stamp_seconds) const;
-
- private:
-  double tolerance_seconds_;
-  std::size_t capacity_;
-  std::vector<std::shared_ptr<const ThermalFrame>> frames_;
-};
+using ThermalFrameBuffer = NearestInTime<ThermalFrame>;
 
 }  // namespace richmap

@@ -21,7 +21,9 @@ struct CameraFrame {
   int height = 0;
   std::shared_ptr<const std::vector<std::uint8_t>> jpeg;
   // Boxes that came with the frame — from a camera that detects on board, or the simulator's
-  // ground truth; empty when a detector must run on the pixels.
+  // ground truth. has_detections false: none came, a detector must run on the pixels;
+  // true with no boxes: the frame was looked at and shows no object.
+  bool has_detections = false;
   std::vector<Detection> detections;
 };
 

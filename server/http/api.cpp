@@ -30,17 +30,36 @@ HttpResponse ApiRouter::Handle(const HttpRequest& request) const {
   return JsonError(404, "no such API endpoint: " + path);
 }
 
+nlohmann::json ObjectsJson(const std::vector<ObjectInstance>& instances) {
+  nlohmann::json objects = nlohmann::json::array();
+  for (const ObjectInstance& o : instances) {
+    objects.push_back({{"id", o.id}, {"class", ToString(o.object_class)}, {"x_meters", o.position_meters.x()},
+                       {"y_meters", o.position_meters.y()}, {"extent_meters", o.extent_meters},
+                       {"confidence", o.confidence}, {"cells", o.cells},
+                       {"first_seen_seconds", o.first_seen_seconds}, {"last_seen_seconds", o.last_seen_seconds}});
+  }
+  return objects;
+}
+
+nlohmann::json RemovedObjectsJson(const std::vector<RemovedInstance>& removed) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const RemovedInstance& r : removed) {
+    nlohmann::json j = ObjectsJson({r.instance})[0];
+    j["removed_seconds"] = r.removed_seconds;
+    out.push_back(j);
+  }
+  return out;
+}
+
 HttpResponse ApiRouter::MapRequest(const std::string& path, const MapSnapshot& snapshot) const {
   constexpr std::uint8_t kUnknownGrey = 205;  // map_server's unknown
   if (path == "/api/v1/objects") {
-    nlohmann::json objects = nlohmann::json::array();
-    for (const ObjectInstance& o : snapshot.objects) {
-      objects.push_back({{"class", ToString(o.object_class)}, {"x_meters", o.position_meters.x()},
-                         {"y_meters", o.position_meters.y()}, {"extent_meters", o.extent_meters},
-                         {"confidence", o.confidence}, {"cells", o.cells}});
-    }
     HttpResponse r;
-    r.body = nlohmann::json{{"frame", "map"}, {"version", snapshot.version}, {"objects", objects}}.dump();
+    r.body = nlohmann::json{{"frame", "map"},
+                            {"version", snapshot.version},
+                            {"objects", ObjectsJson(snapshot.objects)},
+                            {"removed", RemovedObjectsJson(snapshot.removed_objects)}}
+                 .dump();
     return r;
   }
   if (path == "/api/v1/trajectory") {

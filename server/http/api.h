@@ -41,4 +41,8 @@ class ApiRouter {
   SnapshotProvider snapshot_;
 };
 
+// Object instances as /api/v1/objects, the status message and `richmap map` write them.
+nlohmann::json ObjectsJson(const std::vector<ObjectInstance>& instances);
+nlohmann::json RemovedObjectsJson(const std::vector<RemovedInstance>& removed);
+
 }  // namespace richmap::server

@@ -10,7 +10,7 @@
 
 #include "mapping/common/rigid2.h"
 #include "mapping/grid/occupancy_grid.h"
-#include "mapping/fusion/object_fusion.h"
+#include "mapping/fusion/rich_mapper.h"
 #include "mapping/grid/rich_layers.h"
 
 namespace richmap::server {
@@ -21,6 +21,7 @@ struct MapSnapshot {
   OccupancyGrid occupancy{0.05};
   TemperatureGrid temperature{0.05};
   std::vector<ObjectInstance> objects;
+  std::vector<RemovedInstance> removed_objects;  // most recent last
   Rigid2 map_from_robot;
   std::vector<Eigen::Vector2d> path_meters;
   int scans = 0, processed = 0, particles = 0;

@@ -1,0 +1,199 @@
+#include "mapping/calibration/calibration_file.h"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+
+namespace richmap {
+namespace {
+
+// A matrix node as numbers: an !!opencv-matrix, or a plain (possibly nested) list.
+StatusOr<std::vector<double>> ReadNumbers(const cv::FileNode& node) {
+  std::vector<double> values;
+  if (node.isMap()) {
+    cv::Mat m;
+    try {
+      node >> m;
+    } catch (const cv::Exception&) {
+      return Status::Error("is a map but not an opencv-matrix");
+    }
+    if (m.empty()) return Status::Error("is an empty matrix");
+    m.convertTo(m, CV_64F);
+    m = m.reshape(1, 1);
+    values.assign(m.begin<double>(), m.end<double>());
+    return values;
+  }
+  if (node.isSeq()) {
+    for (const cv::FileNode& item : node) {
+      if (item.isSeq()) {
+        StatusOr<std::vector<double>> inner = ReadNumbers(item);
+        if (!inner.ok()) return inner.status();
+        values.insert(values.end(), inner->begin(), inner->end());
+      } else if (item.isReal() || item.isInt()) {
+        values.push_back(static_cast<double>(item));
+      } else {
+        return Status::Error("holds something that is not a number");
+      }
+    }
+    return values;
+  }
+  if (node.isReal() || node.isInt()) return std::vector<double>{static_cast<double>(node)};
+  return Status::Error("is not a matrix or a list of numbers");
+}
+
+StatusOr<CameraCalibration> ReadCamera(const cv::FileNode& camera, const std::string& where) {
+  auto bad = [&](const std::string& key, const std::string& what) {
+    return Status::Error(where + "." + key + ": " + what);
+  };
+  CameraCalibration c;
+  for (const char* key : {"image_width", "image_height"}) {
+    const cv::FileNode n = camera[key];
+    if (n.empty()) return bad(key, "missing");
+    if (!n.isInt()) return bad(key, "must be an integer");
+  }
+  c.intrinsics.width = static_cast<int>(camera["image_width"]);
+  c.intrinsics.height = static_cast<int>(camera["image_height"]);
+
+  auto numbers = [&](const char* key, std::vector<std::size_t> allowed_sizes) -> StatusOr<std::vector<double>> {
+    const cv::FileNode n = camera[key];
+    if (n.empty()) return bad(key, "missing");
+    StatusOr<std::vector<double>> v = ReadNumbers(n);
+    if (!v.ok()) return bad(key, v.status().message());
+    bool size_ok = false;
+    for (std::size_t s : allowed_sizes) size_ok |= v->size() == s;
+    if (!size_ok) return bad(key, "has " + std::to_string(v->size()) + " values");
+    for (double x : *v) {
+      if (!std::isfinite(x)) return bad(key, "holds a value that is not finite");
+    }
+    return v;
+  };
+  StatusOr<std::vector<double>> k = numbers("camera_matrix", {9});
+  if (!k.ok()) return k.status();
+  const std::vector<double>& m = *k;
+  if (m[1] != 0.0 || m[3] != 0.0 || m[6] != 0.0 || m[7] != 0.0 || m[8] != 1.0) {
+    return bad("camera_matrix", "must be [fx 0 cx; 0 fy cy; 0 0 1] (no skew)");
+  }
+  c.intrinsics.fx = m[0];
+  c.intrinsics.cx = m[2];
+  c.intrinsics.fy = m[4];
+  c.intrinsics.cy = m[5];
+  // OpenCV's order: k1 k2 p1 p2 [k3]
+  StatusOr<std::vector<double>> d = numbers("distortion_coefficients", {4, 5});
+  if (!d.ok()) return d.status();
+  c.intrinsics.k1 = (*d)[0];
+  c.intrinsics.k2 = (*d)[1];
+  c.intrinsics.p1 = (*d)[2];
+  c.intrinsics.p2 = (*d)[3];
+  c.intrinsics.k3 = d->size() == 5 ? (*d)[4] : 0.0;
+  if (Status s = c.intrinsics.Validate(); !s.ok()) return Status::Error(where + ": " + s.message());
+
+  StatusOr<std::vector<double>> r = numbers("laser_to_camera_rotation", {3, 9});
+  if (!r.ok()) return r.status();
+  Eigen::Matrix3d rotation;
+  if (r->size() == 9) {
+    rotation = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(r->data());
+  } else {
+    cv::Mat rvec(3, 1, CV_64F, r->data()), rmat;
+    cv::Rodrigues(rvec, rmat);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) rotation(i, j) = rmat.at<double>(i, j);
+  }
+  StatusOr<std::vector<double>> t = numbers("laser_to_camera_translation", {3});
+  if (!t.ok()) return t.status();
+  c.camera_from_laser.linear() = rotation;
+  c.camera_from_laser.translation() = Eigen::Vector3d((*t)[0], (*t)[1], (*t)[2]);
+  if (Status s = c.Validate(); !s.ok()) return Status::Error(where + ": " + s.message());
+  return c;
+}
+
+void WriteCamera(std::ostringstream& out, const char* name, const CameraCalibration& c) {
+  const CameraIntrinsics& k = c.intrinsics;
+  const Eigen::Matrix3d& r = c.camera_from_laser.linear();
+  const Eigen::Vector3d& t = c.camera_from_laser.translation();
+  out << name << ":\n"
+      << "  image_width: " << k.width << "\n"
+      << "  image_height: " << k.height << "\n"
+      << "  camera_matrix: !!opencv-matrix\n    rows: 3\n    cols: 3\n    dt: d\n    data: [" << k.fx << ", 0., "
+      << k.cx << ", 0., " << k.fy << ", " << k.cy << ", 0., 0., 1.]\n"
+      << "  distortion_coefficients: !!opencv-matrix\n    rows: 1\n    cols: 5\n    dt: d\n    data: [" << k.k1
+      << ", " << k.k2 << ", " << k.p1 << ", " << k.p2 << ", " << k.k3 << "]\n"
+      << "  laser_to_camera_rotation: !!opencv-matrix\n    rows: 3\n    cols: 3\n    dt: d\n    data: [";
+  for (int i = 0; i < 9; ++i) out << (i ? ", " : "") << r(i / 3, i % 3);
+  out << "]\n  laser_to_camera_translation: !!opencv-matrix\n    rows: 3\n    cols: 1\n    dt: d\n    data: ["
+      << t.x() << ", " << t.y() << ", " << t.z() << "]\n";
+}
+
+}  // namespace
+
+CameraCalibration CameraCalibration::FromMountings(const CameraIntrinsics& intrinsics,
+                                                   const Mounting& robot_from_camera_body,
+                                                   const Mounting& robot_from_laser) {
+  CameraCalibration c;
+  c.intrinsics = intrinsics;
+  Eigen::Isometry3d robot_from_optical = robot_from_camera_body.RobotFromSensor();
+  robot_from_optical.linear() = robot_from_optical.linear() * OpticalFromBody().transpose();
+  c.camera_from_laser = robot_from_optical.inverse() * robot_from_laser.RobotFromSensor();
+  return c;
+}
+
+Status CameraCalibration::Validate() const {
+  if (Status s = intrinsics.Validate(); !s.ok()) return s;
+  const Eigen::Matrix3d& r = camera_from_laser.linear();
+  if (!r.allFinite() || !camera_from_laser.translation().allFinite()) {
+    return Status::Error("laser_to_camera: a value is not finite");
+  }
+  if ((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
+      std::abs(r.determinant() - 1.0) > 1e-6) {
+    return Status::Error("laser_to_camera_rotation: not a rotation (R^T R != I or det != 1)");
+  }
+  if (camera_from_laser.translation().norm() > 5.0) {
+    return Status::Error("laser_to_camera_translation: the camera is more than 5 m from the laser");
+  }
+  return Status::Ok();
+}
+
+StatusOr<RigCalibration> ParseCalibration(const std::string& text, const std::string& source_name) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    return Status::Error(source_name + ": empty calibration");
+  }
+  cv::FileStorage storage;
+  try {
+    // MEMORY: the text is the content; FileStorage tells YAML, JSON and XML apart itself.
+    if (!storage.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY)) {
+      return Status::Error(source_name + ": not a YAML, JSON or XML calibration");
+    }
+  } catch (const cv::Exception& e) {
+    return Status::Error(source_name + ": cannot parse: " + e.err);
+  }
+  RigCalibration rig;
+  try {
+    for (const char* name : {"thermal", "visible"}) {
+      const cv::FileNode node = storage[name];
+      if (node.empty()) continue;
+      if (!node.isMap()) return Status::Error(source_name + ": " + name + ": must be a map");
+      StatusOr<CameraCalibration> camera = ReadCamera(node, name);
+      if (!camera.ok()) return Status::Error(source_name + ": " + camera.status().message());
+      (std::string(name) == "thermal" ? rig.thermal : rig.visible) = *camera;
+    }
+  } catch (const cv::Exception& e) {
+    return Status::Error(source_name + ": cannot read: " + e.err);
+  }
+  if (!rig.thermal && !rig.visible) {
+    return Status::Error(source_name + ": neither a `thermal` nor a `visible` camera");
+  }
+  return rig;
+}
+
+std::string FormatCalibrationYaml(const RigCalibration& calibration) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "%YAML:1.0\n---\n";
+  if (calibration.thermal) WriteCamera(out, "thermal", *calibration.thermal);
+  if (calibration.visible) WriteCamera(out, "visible", *calibration.visible);
+  return out.str();
+}
+
+}  // namespace richmap

@@ -1,0 +1,298 @@
+#include "mapping/fusion/rich_mapper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mapping/sensor/camera_frame.h"
+
+namespace richmap {
+namespace {
+
+std::string At(const char* what, const std::string& name, double stamp_seconds) {
+  return std::string(what) + " '" + name + "' at t=" + std::to_string(stamp_seconds) + ": ";
+}
+
+Rigid2 Interpolate(const Rigid2& a, const Rigid2& b, double u) {
+  return {a.x_meters + u * (b.x_meters - a.x_meters), a.y_meters + u * (b.y_meters - a.y_meters),
+          NormalizeAngleRadians(a.theta_radians + u * NormalizeAngleRadians(b.theta_radians - a.theta_radians))};
+}
+
+}  // namespace
+
+Status InstanceTrackerOptions::Validate() const {
+  if (!(match_distance_meters > 0.0 && match_distance_meters <= 5.0)) {
+    return Status::Error("instance tracker: match_distance_meters must be in (0, 5]");
+  }
+  if (missing_updates_to_remove < 1 || missing_updates_to_remove > 1000) {
+    return Status::Error("instance tracker: missing_updates_to_remove must be in 1..1000");
+  }
+  return Status::Ok();
+}
+
+void InstanceTracker::Update(const std::vector<ObjectInstance>& extracted,
+                             const std::vector<std::pair<Eigen::Vector2d, ObjectClass>>& flagged_points_in_map,
+                             double stamp_seconds) {
+  // Greedy nearest matching of same-class instances: objects of one class stand metres apart
+  // in practice, far beyond the match distance.
+  std::vector<bool> taken(extracted.size(), false);
+  std::vector<ObjectInstance> kept;
+  std::vector<int> kept_missing;
+  for (std::size_t t = 0; t < instances_.size(); ++t) {
+    const ObjectInstance& tracked = instances_[t];
+    int match = -1;
+    double best = options_.match_distance_meters;
+    for (std::size_t e = 0; e < extracted.size(); ++e) {
+      if (taken[e] || extracted[e].object_class != tracked.object_class) continue;
+      const double d = (extracted[e].position_meters - tracked.position_meters).norm();
+      if (d <= best) {
+        best = d;
+        match = static_cast<int>(e);
+      }
+    }
+    if (match >= 0) {
+      taken[match] = true;
+      ObjectInstance updated = extracted[match];
+      updated.id = tracked.id;
+      updated.first_seen_seconds = tracked.first_seen_seconds;
+      updated.last_seen_seconds = tracked.last_seen_seconds;
+      kept.push_back(updated);
+      kept_missing.push_back(0);
+    } else if (missing_[t] + 1 < options_.missing_updates_to_remove) {
+      kept.push_back(tracked);
+      kept_missing.push_back(missing_[t] + 1);
+    } else {
+      removed_.push_back({tracked, stamp_seconds});
+      if (removed_.size() > options_.max_removed_kept) removed_.pop_front();
+    }
+  }
+  for (std::size_t e = 0; e < extracted.size(); ++e) {
+    if (taken[e]) continue;
+    ObjectInstance fresh = extracted[e];
+    fresh.id = next_id_++;
+    fresh.first_seen_seconds = stamp_seconds;
+    fresh.last_seen_seconds = stamp_seconds;
+    kept.push_back(fresh);
+    kept_missing.push_back(0);
+  }
+  for (ObjectInstance& instance : kept) {
+    const double reach = instance.extent_meters + 0.15;  // a cell or three beyond its cells
+    for (const auto& [point, object_class] : flagged_points_in_map) {
+      if (object_class == instance.object_class && (point - instance.position_meters).norm() <= reach) {
+        instance.last_seen_seconds = stamp_seconds;
+        break;
+      }
+    }
+  }
+  instances_ = std::move(kept);
+  missing_ = std::move(kept_missing);
+}
+
+Status RichMapperOptions::Validate() const {
+  if (Status s = slam.Validate(); !s.ok()) return s;
+  if (thermal) {
+    if (Status s = thermal->Validate(); !s.ok()) return s.WithContext("thermal calibration");
+  }
+  if (visible) {
+    if (Status s = visible->Validate(); !s.ok()) return s.WithContext("visible calibration");
+  }
+  for (Status s : {temperature.Validate(), objects.Validate(), instances.Validate(), tracker.Validate(),
+                   projection.Validate()}) {
+    if (!s.ok()) return s;
+  }
+  if (!(frame_tolerance_seconds > 0.0 && frame_tolerance_seconds <= 1.0)) {
+    return Status::Error("rich mapper: frame_tolerance_seconds must be in (0, 1]");
+  }
+  if (max_waiting_scans < 0 || max_waiting_scans > 1000) {
+    return Status::Error("rich mapper: max_waiting_scans must be in 0..1000");
+  }
+  return Status::Ok();
+}
+
+RichMapper::RichMapper(const RichMapperOptions& options, ParallelFor parallel, std::shared_ptr<ObjectDetector> detector)
+    : options_(options),
+      detector_(std::move(detector)),
+      thermal_frames_(options.frame_tolerance_seconds),
+      detection_frames_(options.frame_tolerance_seconds),
+      slam_(options.slam, std::move(parallel)),
+      layers_(options.slam.resolution_meters, options.temperature, options.objects),
+      tracker_(options.tracker) {
+  if (options_.thermal) {
+    thermal_projector_.emplace(CameraModel(options_.thermal->intrinsics), options_.thermal->camera_from_laser,
+                               options_.projection);
+  }
+  if (options_.visible) {
+    visible_projector_.emplace(CameraModel(options_.visible->intrinsics), options_.visible->camera_from_laser,
+                               options_.projection);
+  }
+}
+
+StatusOr<int> RichMapper::Add(const SensorMessage& message) {
+  Status status;
+  if (const auto* scan = std::get_if<LaserScan>(&message)) {
+    if (Status s = ValidateLaserScan(*scan); !s.ok()) {
+      ++errors_.scans;
+      status = s;
+    } else {
+      waiting_.push_back(*scan);
+    }
+  } else if (const auto* odometry = std::get_if<Odometry>(&message)) {
+    const Rigid2& p = odometry->odom_from_robot;
+    if (!std::isfinite(odometry->stamp_seconds) || !std::isfinite(p.x_meters) || !std::isfinite(p.y_meters) ||
+        !std::isfinite(p.theta_radians)) {
+      ++errors_.odometry;
+      status = Status::Error(At("odometry", "odom", odometry->stamp_seconds) + "a value is not finite");
+    } else {
+      odometry_.push_back(*odometry);
+      while (odometry_.size() > 256) odometry_.pop_front();
+    }
+  } else if (const auto* thermal = std::get_if<ThermalFrame>(&message)) {
+    status = AddThermal(*thermal);
+  } else if (const auto* camera = std::get_if<CameraFrame>(&message)) {
+    status = AddCamera(*camera);
+  }
+  const int released = Release(/*all=*/false);
+  if (!status.ok()) {
+    errors_.last_error = status.message();
+    return status;
+  }
+  return released;
+}
+
+int RichMapper::Flush() { return Release(/*all=*/true); }
+
+Status RichMapper::AddThermal(const ThermalFrame& frame) {
+  if (!options_.thermal) return Status::Ok();  // no calibration: the frame cannot be placed
+  const std::string where = At("thermal frame", frame.sensor_name, frame.stamp_seconds);
+  Status s = ValidateThermalFrame(frame);
+  const CameraIntrinsics& k = options_.thermal->intrinsics;
+  if (s.ok() && (frame.width != k.width || frame.height != k.height)) {
+    s = Status::Error(where + "is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                      ", the calibration is for " + std::to_string(k.width) + "x" + std::to_string(k.height));
+  }
+  if (!s.ok()) {
+    ++errors_.thermal_frames;
+    return s;
+  }
+  thermal_frames_.Add(std::make_shared<const ThermalFrame>(frame));
+  return Status::Ok();
+}
+
+Status RichMapper::AddCamera(const CameraFrame& frame) {
+  if (!options_.visible) return Status::Ok();
+  const std::string where = At("camera frame", frame.sensor_name, frame.stamp_seconds);
+  const CameraIntrinsics& k = options_.visible->intrinsics;
+  auto refuse = [&](const std::string& what) {
+    ++errors_.camera_frames;
+    return Status::Error(where + what);
+  };
+  if (!std::isfinite(frame.stamp_seconds)) return refuse("the stamp is not finite");
+  if (frame.width != k.width || frame.height != k.height) {
+    return refuse("is " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+                  ", the calibration is for " + std::to_string(k.width) + "x" + std::to_string(k.height));
+  }
+  std::vector<Detection> boxes = frame.detections;
+  if (!frame.has_detections) {
+    if (!detector_) return Status::Ok();  // nothing to detect with: the frame adds nothing
+    StatusOr<cv::Mat> bgr = DecodeCameraFrame(frame);
+    if (!bgr.ok()) return refuse(bgr.status().message());
+    StatusOr<std::vector<Detection>> found = detector_->Detect(*bgr);
+    if (!found.ok()) return refuse(found.status().message());
+    boxes = std::move(found).value();
+  }
+  StatusOr<std::vector<Detection>> checked = CheckDetections(boxes, frame.width, frame.height);
+  if (!checked.ok()) return refuse(checked.status().message());
+  auto detections = std::make_shared<DetectionFrame>();
+  detections->stamp_seconds = frame.stamp_seconds;
+  detections->detections = std::move(checked).value();
+  detection_frames_.Add(std::move(detections));
+  return Status::Ok();
+}
+
+bool RichMapper::Ready(const LaserScan& scan) const {
+  // Ready once every camera that delivers has sent a frame past the scan's window; a camera
+  // whose newest frame is over a second older than the scan has stopped and is not waited for.
+  const double needed = scan.stamp_seconds + options_.frame_tolerance_seconds;
+  auto waits_for = [&](bool enabled, bool empty, double newest) {
+    return enabled && !empty && newest < needed && newest > scan.stamp_seconds - 1.0;
+  };
+  return !waits_for(options_.thermal.has_value(), thermal_frames_.empty(), thermal_frames_.newest_stamp_seconds()) &&
+         !waits_for(options_.visible.has_value(), detection_frames_.empty(), detection_frames_.newest_stamp_seconds());
+}
+
+int RichMapper::Release(bool all) {
+  int processed = 0;
+  while (!waiting_.empty()) {
+    if (!all && static_cast<int>(waiting_.size()) <= options_.max_waiting_scans && !Ready(waiting_.front())) break;
+    const LaserScan scan = std::move(waiting_.front());
+    waiting_.pop_front();
+    const int before = slam_.statistics().processed;
+    Process(scan);
+    processed += slam_.statistics().processed - before;
+  }
+  return processed;
+}
+
+std::optional<Rigid2> RichMapper::OdometryAt(double stamp_seconds) const {
+  if (odometry_.empty()) return std::nullopt;
+  // Odometry at 50 Hz brackets the scan: interpolate; past the newest, the newest.
+  for (std::size_t i = odometry_.size(); i-- > 1;) {
+    const Odometry& a = odometry_[i - 1];
+    const Odometry& b = odometry_[i];
+    if (a.stamp_seconds <= stamp_seconds && stamp_seconds <= b.stamp_seconds) {
+      const double span = b.stamp_seconds - a.stamp_seconds;
+      return span > 0.0 ? Interpolate(a.odom_from_robot, b.odom_from_robot, (stamp_seconds - a.stamp_seconds) / span)
+                        : b.odom_from_robot;
+    }
+  }
+  const auto nearest = std::min_element(odometry_.begin(), odometry_.end(), [&](const Odometry& a, const Odometry& b) {
+    return std::abs(a.stamp_seconds - stamp_seconds) < std::abs(b.stamp_seconds - stamp_seconds);
+  });
+  return nearest->odom_from_robot;
+}
+
+void RichMapper::Process(const LaserScan& scan) {
+  NodeReadings readings;
+  if (thermal_projector_) {
+    if (auto frame = thermal_frames_.Nearest(scan.stamp_seconds)) {
+      readings.thermal = std::make_shared<const ThermalObservations>(FuseThermal(scan, *frame, *thermal_projector_));
+    }
+  }
+  if (visible_projector_) {
+    if (auto frame = detection_frames_.Nearest(scan.stamp_seconds)) {
+      readings.objects =
+          std::make_shared<const ObjectObservations>(FuseObjects(scan, frame->detections, *visible_projector_));
+    }
+  }
+  std::optional<Rigid2> odometry = scan.odom_from_robot ? scan.odom_from_robot : OdometryAt(scan.stamp_seconds);
+  if (!options_.slam.use_odometry) odometry.reset();
+  if (options_.slam.use_odometry && !odometry) {
+    ++errors_.scans;
+    errors_.last_error = At("scan", scan.sensor_name, scan.stamp_seconds) + "no odometry yet for it";
+    return;
+  }
+  StatusOr<bool> processed = slam_.AddScan(scan, odometry, readings);
+  if (!processed.ok()) {
+    ++errors_.scans;
+    errors_.last_error = processed.status().message();
+    return;
+  }
+  latest_pose_ = best().pose * slam_.latest_node_from_robot();
+  latest_stamp_seconds_ = scan.stamp_seconds;
+  if (!*processed) return;
+  // The rich layers follow the best trajectory: one node's readings while it only grows,
+  // a replay when the best particle changed.
+  const Particle& best_particle = best();
+  layers_.Follow(best_particle.node);
+  std::vector<std::pair<Eigen::Vector2d, ObjectClass>> flagged;
+  if (const auto& objects = best_particle.node->readings.objects) {
+    for (const ObjectObservation& o : *objects) {
+      if (o.object_class != ObjectClass::kNone) {
+        flagged.emplace_back(best_particle.node->pose * o.point_in_robot.cast<double>(), o.object_class);
+      }
+    }
+  }
+  tracker_.Update(ExtractInstances(layers_.objects(), options_.instances), flagged, scan.stamp_seconds);
+}
+
+}  // namespace richmap

@@ -1,0 +1,150 @@
+#pragma once
+// RichMapper: the whole rich-map pipeline for one robot, as a pure state machine fed one
+// sensor message at a time — the live server's mapper thread and the offline `richmap map`
+// both drive this one class, so they build the same map from the same messages.
+//
+//   scans, odometry, thermal frames, camera frames (any order, any rate)
+//     -> scans wait briefly for the frames of their time (reordering)
+//     -> thermal fusion and object fusion per scan (thesis Table 6.1)
+//     -> RBPF SLAM; the readings go on the scan's trajectory node
+//     -> rich layers of the best trajectory (thesis Table 6.2) -> tracked object instances
+//
+// Bad input — a frame of the wrong size, NaN temperatures, an unknown box class, an invalid
+// scan — is refused with an error naming the message; the map is left as it was.
+
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mapping/calibration/calibration_file.h"
+#include "mapping/detection/object_detector.h"
+#include "mapping/fusion/nearest_in_time.h"
+#include "mapping/fusion/object_fusion.h"
+#include "mapping/fusion/rich_map.h"
+#include "mapping/sensor/sensor_source.h"
+#include "mapping/slam/rbpf_slam.h"
+
+namespace richmap {
+
+struct InstanceTrackerOptions {
+  // An extracted instance within this of a tracked one of the same class is that one.
+  double match_distance_meters = 0.5;
+  // A tracked instance missing from this many consecutive extractions is removed: its cells
+  // fell below the probability threshold because its place was seen empty (one missing
+  // extraction may be a replay after the best particle changed).
+  int missing_updates_to_remove = 3;
+  std::size_t max_removed_kept = 256;
+  Status Validate() const;
+};
+
+struct RemovedInstance {
+  ObjectInstance instance;  // as last tracked
+  double removed_seconds = 0.0;
+};
+
+// Gives extracted instances stable ids and first/last-seen times across updates.
+class InstanceTracker {
+ public:
+  explicit InstanceTracker(const InstanceTrackerOptions& options) : options_(options) {}
+
+  // `extracted`: this update's instances (map frame); `flagged_points_in_map` with classes:
+  // the newest scan's beams that landed on a detection, which refresh last_seen.
+  void Update(const std::vector<ObjectInstance>& extracted,
+              const std::vector<std::pair<Eigen::Vector2d, ObjectClass>>& flagged_points_in_map, double stamp_seconds);
+
+  const std::vector<ObjectInstance>& instances() const { return instances_; }
+  const std::deque<RemovedInstance>& removed() const { return removed_; }
+
+ private:
+  InstanceTrackerOptions options_;
+  std::vector<ObjectInstance> instances_;
+  std::vector<int> missing_;  // consecutive misses, parallel to instances_
+  std::deque<RemovedInstance> removed_;
+  int next_id_ = 1;
+};
+
+struct RichMapperOptions {
+  SlamOptions slam;
+  // Cameras to fuse; without one, its layer stays empty.
+  std::optional<CameraCalibration> thermal;
+  std::optional<CameraCalibration> visible;
+  TemperatureLayerOptions temperature;
+  ObjectLayerOptions objects;
+  InstanceOptions instances;
+  InstanceTrackerOptions tracker;
+  BeamProjectorOptions projection;
+  // A frame this near a scan's stamp is that scan's frame; older or newer ones are not used.
+  double frame_tolerance_seconds = 0.03;
+  // A scan waits for the frames of its time until a frame newer than its stamp + tolerance
+  // came from every camera that is delivering, but never behind more than this many scans
+  // (40 Hz: 0.2 s): a camera that stops does not stall the map.
+  int max_waiting_scans = 8;
+  Status Validate() const;
+};
+
+// What the mapper refused, by stream; the last error names the message.
+struct InputErrors {
+  std::uint64_t scans = 0;
+  std::uint64_t odometry = 0;
+  std::uint64_t thermal_frames = 0;
+  std::uint64_t camera_frames = 0;
+  std::string last_error;
+};
+
+class RichMapper {
+ public:
+  // `detector` (may be null) runs on camera frames that carry no boxes of their own.
+  // `options` must have passed Validate().
+  RichMapper(const RichMapperOptions& options, ParallelFor parallel = SequentialFor,
+             std::shared_ptr<ObjectDetector> detector = nullptr);
+
+  // Feeds one message. Returns the number of scans processed into the map by it (scans wait
+  // for their frames, so a thermal frame may release several), or an error for bad input.
+  StatusOr<int> Add(const SensorMessage& message);
+  // Releases every waiting scan (end of a log).
+  int Flush();
+
+  const RbpfSlam& slam() const { return slam_; }
+  const Particle& best() const { return slam_.particle(slam_.best_particle()); }
+  // The latest scan's pose estimate (every scan, processed or not) and its stamp.
+  const Rigid2& latest_pose() const { return latest_pose_; }
+  double latest_stamp_seconds() const { return latest_stamp_seconds_; }
+  const TemperatureGrid& temperature() const { return layers_.temperature(); }
+  const ObjectGrid& objects() const { return layers_.objects(); }
+  const std::vector<ObjectInstance>& instances() const { return tracker_.instances(); }
+  const std::deque<RemovedInstance>& removed_instances() const { return tracker_.removed(); }
+  const InputErrors& errors() const { return errors_; }
+  const RichMapperOptions& options() const { return options_; }
+  int layer_rebuilds() const { return layers_.rebuilds(); }
+
+ private:
+  struct DetectionFrame {
+    double stamp_seconds = 0.0;
+    std::vector<Detection> detections;
+  };
+  Status AddCamera(const CameraFrame& frame);
+  Status AddThermal(const ThermalFrame& frame);
+  std::optional<Rigid2> OdometryAt(double stamp_seconds) const;
+  bool Ready(const LaserScan& scan) const;
+  int Release(bool all);
+  void Process(const LaserScan& scan);
+
+  RichMapperOptions options_;
+  std::shared_ptr<ObjectDetector> detector_;
+  std::optional<BeamProjector> thermal_projector_;
+  std::optional<BeamProjector> visible_projector_;
+  NearestInTime<ThermalFrame> thermal_frames_;
+  NearestInTime<DetectionFrame> detection_frames_;
+  std::deque<Odometry> odometry_;  // the last second or so, for the odometry at a scan's stamp
+  std::deque<LaserScan> waiting_;
+  RbpfSlam slam_;
+  TrajectoryLayers layers_;
+  InstanceTracker tracker_;
+  InputErrors errors_;
+  Rigid2 latest_pose_;
+  double latest_stamp_seconds_ = 0.0;
+};
+
+}  // namespace richmap
