@@ -23,6 +23,8 @@ richmap_test(mapping_tests
     mapping/sensor/jpeg_codec_test.cpp
     mapping/sensor/sensor_health_test.cpp
     mapping/calibration/camera_model_test.cpp
+    mapping/calibration/calibration_file_test.cpp
+    mapping/fusion/rich_mapper_test.cpp
     mapping/evaluation/trajectory_metrics_test.cpp
     mapping/grid/occupancy_grid_test.cpp
     mapping/grid/rich_layers_test.cpp
