@@ -19,6 +19,7 @@ commands:
   serve    run the live server on the simulator or a replayed log, printing the URL
   sim      simulate a world and write a CARMEN log and its ground-truth trajectory
   slam     map a CARMEN log offline (RBPF, with or without odometry)
+  map      build the rich map (occupancy, temperature, objects) of a log with camera lines offline
   eval     score a trajectory against relations (Kuemmerle et al. 2009) or a true trajectory
 
 Run `richmap COMMAND --help` for a command's flags.
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
     if (command == "sim") return richmap::cli::RunSim(args);
     if (command == "eval") return richmap::cli::RunEval(args);
     if (command == "slam") return richmap::cli::RunSlam(args);
+    if (command == "map") return richmap::cli::RunMap(args);
   } catch (const std::exception& e) {
     std::cerr << "richmap " << command << ": " << e.what() << "\n";
     return 1;

@@ -18,9 +18,11 @@ StatusOr<sim::SimulatorOptions> LoadSimulatorOptions(const std::string& config_p
 
 int RunSim(const std::vector<std::string>& args) {
   Flags flags("sim",
-              "Simulates the robot touring a world and writes what its laser and wheel odometry saw as a\n"
-              "CARMEN log (ODOM and ROBOTLASER1 lines), plus the true pose at every message stamp as\n"
-              "`t x y theta` lines. Deterministic for a seed; runs as fast as the CPU allows.");
+              "Simulates the robot touring a world and writes what its sensors saw as a CARMEN log:\n"
+              "ODOM and ROBOTLASER1 lines, and our RICHMAP_THERMAL and RICHMAP_CAMERA lines for the\n"
+              "thermal and visible cameras (docs/log-format.md). Also the true pose at every message stamp\n"
+              "as `t x y theta` lines, and the cameras' calibration. Deterministic for a seed; runs as fast\n"
+              "as the CPU allows.");
   flags.String("world", "warehouse", "built-in world (warehouse, corridor) or a world JSON file");
   flags.Double("duration", 120.0, "simulated seconds");
   flags.Int("seed", 1, "random seed (noise of every sensor)");
@@ -28,6 +30,11 @@ int RunSim(const std::vector<std::string>& args) {
   flags.String("out-truth", "", "ground-truth trajectory to write (t x y theta per line)");
   flags.String("config", "", "simulator options JSON (see config/simulator.json)");
   flags.Bool("no-odometry", "the robot has no wheel odometry: no ODOM lines, poses in laser lines zeroed");
+  flags.Bool("laser-only", "write laser and odometry only (a plain CARMEN log; 50x faster to simulate)");
+  flags.Double("thermal-rate", 10.0, "thermal frames per second in the log (the camera runs at 25; a frame is ~80 KB)");
+  flags.Double("camera-rate", 10.0, "visible camera frames per second in the log (the camera runs at 30)");
+  flags.Bool("no-camera-images", "visible camera: write the detection boxes without the JPEG");
+  flags.String("out-calibration", "", "write the simulated cameras' calibration (YAML) here");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
   const double duration = flags.GetDouble("duration");
   if (!(duration > 0.0 && duration <= 1e6)) {
@@ -44,9 +51,18 @@ int RunSim(const std::vector<std::string>& args) {
     std::cerr << "sim: " << options.status().message() << "\n";
     return 1;
   }
-  // A CARMEN log holds laser and odometry only; the cameras would be rendered for nothing.
-  options->thermal.enabled = false;
-  options->camera.enabled = false;
+  if (flags.GetBool("laser-only")) {
+    options->thermal.enabled = false;
+    options->camera.enabled = false;
+  }
+  for (const char* flag : {"thermal-rate", "camera-rate"}) {
+    if (!(flags.GetDouble(flag) > 0.0 && flags.GetDouble(flag) <= 120.0)) {
+      std::cerr << "sim: --" << flag << " must be in (0, 120] frames per second\n";
+      return 2;
+    }
+  }
+  options->thermal.rate_hz = flags.GetDouble("thermal-rate");
+  options->camera.rate_hz = flags.GetDouble("camera-rate");
   if (flags.GetBool("no-odometry")) options->odometry.enabled = false;
   if (Status s = options->Validate(); !s.ok()) {
     std::cerr << "sim: " << s.message() << "\n";
@@ -69,12 +85,22 @@ int RunSim(const std::vector<std::string>& args) {
     truth.precision(6);
     truth << std::fixed;
   }
+  if (!flags.GetString("out-calibration").empty()) {
+    std::ofstream calibration(flags.GetString("out-calibration"));
+    calibration << FormatCalibrationYaml(sim::TrueCalibration(*options));
+    calibration.flush();
+    if (!calibration) {
+      std::cerr << "sim: cannot write " << flags.GetString("out-calibration") << "\n";
+      return 1;
+    }
+  }
+  const bool camera_images = !flags.GetBool("no-camera-images");
   const auto seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
   log << "# richmap sim: world " << world->name << ", seed " << seed << ", " << duration << " s"
       << (options->odometry.enabled ? "" : ", no odometry (poses zeroed)") << "\n";
   sim::Simulator simulator(std::move(world).value(), *options, seed);
   const std::string host = "richmap-sim";
-  std::uint64_t scans = 0, odometry = 0;
+  std::uint64_t scans = 0, odometry = 0, thermal_frames = 0, camera_frames = 0;
   double last_truth_stamp = -1.0;
   while (simulator.now_seconds() < duration) {
     for (const SensorMessage& m : simulator.Step()) {
@@ -84,8 +110,17 @@ int RunSim(const std::vector<std::string>& args) {
       } else if (const auto* odom = std::get_if<Odometry>(&m)) {
         log << carmen::FormatOdometry(*odom, host) << "\n";
         ++odometry;
-      } else {
-        continue;
+      } else if (const auto* thermal = std::get_if<ThermalFrame>(&m)) {
+        StatusOr<std::string> line = carmen::FormatThermal(*thermal, host);
+        if (!line.ok()) {
+          std::cerr << "sim: " << line.status().message() << "\n";
+          return 1;
+        }
+        log << *line << "\n";
+        ++thermal_frames;
+      } else if (const auto* frame = std::get_if<CameraFrame>(&m)) {
+        log << carmen::FormatCamera(*frame, camera_images, host) << "\n";
+        ++camera_frames;
       }
       const double stamp = StampSeconds(m);
       if (truth.is_open() && stamp != last_truth_stamp) {
@@ -100,7 +135,8 @@ int RunSim(const std::vector<std::string>& args) {
     std::cerr << "sim: writing " << flags.GetString("out-log") << " failed\n";
     return 1;
   }
-  std::cerr << "sim: " << scans << " scans, " << odometry << " odometry messages, " << simulator.now_seconds()
+  std::cerr << "sim: " << scans << " scans, " << odometry << " odometry messages, " << thermal_frames
+            << " thermal frames, " << camera_frames << " camera frames, " << simulator.now_seconds()
             << " simulated seconds -> " << flags.GetString("out-log") << "\n";
   return 0;
 }

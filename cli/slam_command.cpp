@@ -1,4 +1,3 @@
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <opencv2/imgproc.hpp>
@@ -11,6 +10,7 @@
 #include "cli/commands.h"
 #include "cli/file_text.h"
 #include "cli/flags.h"
+#include "cli/peak_memory.h"
 #include "mapping/evaluation/trajectory_metrics.h"
 #include "drivers/replay/carmen_reader.h"
 #include "mapping/slam/rbpf_slam.h"
@@ -27,12 +27,6 @@ struct PendingPose {
   int node_index;
   Rigid2 node_from_robot;
 };
-
-double PeakMemoryMegabytes() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
-}
 
 // The map in grey, the estimate in blue and the reference (aligned to the estimate by the
 // SE(2) transform that fits them best) in red.
@@ -94,6 +88,7 @@ int RunSlam(const std::vector<std::string>& args) {
   carmen::ReaderOptions reader_options;
   reader_options.parse.flaser_field_of_view_degrees = flags.GetDouble("fov-degrees");
   reader_options.strict = flags.GetBool("strict");
+  reader_options.parse.decode_camera_lines = false;  // SLAM needs the laser and odometry only
   StatusOr<carmen::LogContents> log = carmen::ReadLog(flags.GetString("log"), reader_options);
   if (!log.ok()) {
     std::cerr << "slam: " << log.status().message() << "\n";

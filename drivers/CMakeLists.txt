@@ -25,7 +25,9 @@ target_link_libraries(richmap_simulator PUBLIC richmap_mapping nlohmann_json::nl
 
 add_library(richmap_replay STATIC
   replay/carmen_format.cpp
+  replay/frame_codec.cpp
   replay/carmen_reader.cpp
   replay/replay_source.cpp
 )
-target_link_libraries(richmap_replay PUBLIC richmap_mapping ZLIB::ZLIB Threads::Threads)
+target_link_libraries(richmap_replay PUBLIC richmap_mapping ZLIB::ZLIB Threads::Threads
+  PRIVATE opencv_imgcodecs OpenSSL::Crypto)

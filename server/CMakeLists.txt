@@ -12,5 +12,5 @@ add_library(richmap_server STATIC
 )
 target_link_libraries(richmap_server PUBLIC richmap_mapping richmap_export nlohmann_json::nlohmann_json Boost::headers ZLIB::ZLIB opencv_imgproc Threads::Threads)
 
-add_library(richmap_export STATIC export/map_image.cpp)
-target_link_libraries(richmap_export PUBLIC richmap_mapping PNG::PNG)
+add_library(richmap_export STATIC export/map_image.cpp export/rich_layers_export.cpp)
+target_link_libraries(richmap_export PUBLIC richmap_mapping PNG::PNG PRIVATE opencv_imgcodecs)

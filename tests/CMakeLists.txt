@@ -48,6 +48,7 @@ richmap_test(drivers_tests
     drivers/simulator/simulator_test.cpp
     drivers/replay/carmen_format_test.cpp
     drivers/replay/carmen_reader_test.cpp
+    drivers/replay/camera_lines_test.cpp
   LIBS richmap_simulator richmap_replay)
 
 richmap_test(server_tests
@@ -83,6 +84,9 @@ set_tests_properties("richmap with an unknown command fails" PROPERTIES WILL_FAI
 add_test(NAME "richmap sim writes a log and truth"
   COMMAND ${CMAKE_COMMAND} -DRICHMAP=$<TARGET_FILE:richmap> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/sim_cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_writes_log.cmake)
+add_test(NAME "richmap map builds every layer and the instances from a simulated log"
+  COMMAND ${CMAKE_COMMAND} -DRICHMAP=$<TARGET_FILE:richmap> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/map_cli
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_from_log.cmake)
 
 # mapping/ stays pure: no server, drivers, Beast/Asio, libpng or OpenCV I/O.
 add_test(NAME "mapping includes nothing forbidden"

@@ -1,9 +1,13 @@
 #include "drivers/replay/carmen_format.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <vector>
+
+#include "drivers/replay/frame_codec.h"
 
 namespace richmap::carmen {
 namespace {
@@ -72,6 +76,19 @@ class Cursor {
     }
     ++next_;
     return true;
+  }
+  bool Token(const char* field, std::string_view* out) {
+    if (!error_.ok()) return false;
+    if (next_ >= tokens_.size()) {
+      error_ = Status::Error(std::string(type_) + ": line ends before field '" + field + "' (token " +
+                             std::to_string(next_ + 1) + ")");
+      return false;
+    }
+    *out = tokens_[next_++];
+    return true;
+  }
+  void Fail(const std::string& message) {
+    if (error_.ok()) error_ = Status::Error(std::string(type_) + ": " + message);
   }
   // The three trailing fields: ipc_timestamp ipc_hostname logger_timestamp.
   bool Stamp(double* stamp) {
@@ -196,6 +213,90 @@ StatusOr<Record> ParseRobotLaser(const Tokens& tokens, const ParseOptions& optio
   return Record(std::move(scan));
 }
 
+// Sensor names are one token of [A-Za-z0-9_-], so they cannot break the line's layout.
+bool SensorName(Cursor& c, std::string* name) {
+  std::string_view t;
+  if (!c.Token("sensor_name", &t)) return false;
+  if (t.size() > 64 || !std::all_of(t.begin(), t.end(), [](char ch) {
+        return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+      })) {
+    c.Fail("sensor_name '" + std::string(t.substr(0, 40)) + "' must be 1-64 of A-Z a-z 0-9 _ -");
+    return false;
+  }
+  *name = std::string(t);
+  return true;
+}
+
+StatusOr<Record> ParseThermal(const Tokens& tokens) {
+  Cursor c(tokens, "RICHMAP_THERMAL");
+  ThermalFrame f;
+  f.encoding = ThermalFrame::Encoding::kRawCounts;
+  std::string_view payload;
+  SensorName(c, &f.sensor_name) && c.Int("width", 1, 8192, &f.width) && c.Int("height", 1, 8192, &f.height) &&
+      c.Double("kelvin_per_count", &f.kelvin_per_count) && c.Double("kelvin_offset", &f.kelvin_offset) &&
+      c.Token("png_base64", &payload) && c.Stamp(&f.stamp_seconds);
+  if (!c.error().ok()) return c.error();
+  if (!(f.kelvin_per_count > 0.0 && f.kelvin_per_count <= 10.0)) {
+    return Status::Error("RICHMAP_THERMAL: kelvin_per_count must be in (0, 10]");
+  }
+  StatusOr<std::vector<std::uint8_t>> png = DecodeBase64(payload);
+  if (!png.ok()) return Status::Error("RICHMAP_THERMAL: png_base64: " + png.status().message());
+  StatusOr<std::vector<std::uint16_t>> counts = DecodePng16(*png, f.width, f.height);
+  if (!counts.ok()) return Status::Error("RICHMAP_THERMAL: png_base64: " + counts.status().message());
+  f.raw_counts = std::move(counts).value();
+  if (Status s = ValidateThermalFrame(f); !s.ok()) return Status::Error("RICHMAP_THERMAL: " + s.message());
+  return Record(std::move(f));
+}
+
+StatusOr<Record> ParseCamera(const Tokens& tokens) {
+  Cursor c(tokens, "RICHMAP_CAMERA");
+  CameraFrame f;
+  std::string_view count_token, payload;
+  if (!(SensorName(c, &f.sensor_name) && c.Int("width", 1, 16384, &f.width) && c.Int("height", 1, 16384, &f.height) &&
+        c.Token("num_detections", &count_token))) {
+    return c.error();
+  }
+  if (count_token != "-") {
+    int count = 0;
+    const auto r = std::from_chars(count_token.data(), count_token.data() + count_token.size(), count);
+    if (r.ec != std::errc() || r.ptr != count_token.data() + count_token.size() || count < 0 || count > 1000) {
+      return Status::Error("RICHMAP_CAMERA: num_detections must be '-' or an integer in 0..1000, got '" +
+                           std::string(count_token.substr(0, 40)) + "'");
+    }
+    f.has_detections = true;
+    for (int i = 0; i < count; ++i) {
+      std::string_view class_name;
+      double score = 0, x = 0, y = 0, w = 0, h = 0;
+      if (!(c.Token("class", &class_name) && c.Double("score", &score) && c.Double("x", &x) && c.Double("y", &y) &&
+            c.Double("width", &w) && c.Double("height", &h))) {
+        return c.error();
+      }
+      Detection d;
+      if (class_name == ToString(ObjectClass::kGasCylinder)) {
+        d.object_class = ObjectClass::kGasCylinder;
+      } else if (class_name == ToString(ObjectClass::kFireExtinguisher)) {
+        d.object_class = ObjectClass::kFireExtinguisher;
+      } else {
+        return Status::Error("RICHMAP_CAMERA: detection " + std::to_string(i) + ": unknown class '" +
+                             std::string(class_name.substr(0, 40)) + "'");
+      }
+      d.score = static_cast<float>(score);
+      d.box_pixels = cv::Rect2d(x, y, w, h);
+      f.detections.push_back(d);
+    }
+  }
+  if (!(c.Token("jpeg_base64", &payload) && c.Stamp(&f.stamp_seconds))) return c.error();
+  if (payload != "-") {
+    StatusOr<std::vector<std::uint8_t>> jpeg = DecodeBase64(payload);
+    if (!jpeg.ok()) return Status::Error("RICHMAP_CAMERA: jpeg_base64: " + jpeg.status().message());
+    if (jpeg->size() < 4 || (*jpeg)[0] != 0xFF || (*jpeg)[1] != 0xD8) {
+      return Status::Error("RICHMAP_CAMERA: jpeg_base64: not a JPEG (no SOI marker)");
+    }
+    f.jpeg = std::make_shared<const std::vector<std::uint8_t>>(std::move(jpeg).value());
+  }
+  return Record(std::move(f));
+}
+
 void AppendDouble(std::string* out, double v, int decimals) {
   char buffer[64];
   const int n = std::snprintf(buffer, sizeof(buffer), " %.*f", decimals, v);
@@ -225,6 +326,8 @@ StatusOr<Record> ParseLine(std::string_view line, const ParseOptions& options) {
   if (type == "ODOM") return ParseOdom(tokens);
   if (type == "FLASER" || type == "RLASER") return ParseFlaser(tokens, type, options);
   if (type == "ROBOTLASER1") return ParseRobotLaser(tokens, options);
+  if (type == "RICHMAP_THERMAL" && options.decode_camera_lines) return ParseThermal(tokens);
+  if (type == "RICHMAP_CAMERA" && options.decode_camera_lines) return ParseCamera(tokens);
   if (type == "PARAM") {
     if (tokens.size() < 3) return Status::Error("PARAM: needs a name and a value");
     return Record(Param{std::string(tokens[1]), std::string(tokens[2])});
@@ -269,6 +372,46 @@ std::string FormatRobotLaser(const LaserScan& scan, const Rigid2& odom_from_robo
   }
   out += " 0 0 0 0 0";
   AppendStamp(&out, scan.stamp_seconds, host);
+  return out;
+}
+
+}  // namespace richmap::carmen
+
+namespace richmap::carmen {
+
+StatusOr<std::string> FormatThermal(const ThermalFrame& frame, const std::string& host) {
+  if (Status s = ValidateThermalFrame(frame); !s.ok()) return s;
+  const ThermalCounts counts = ToCounts(frame);
+  StatusOr<std::vector<std::uint8_t>> png = EncodePng16(counts.counts, frame.width, frame.height);
+  if (!png.ok()) return png.status();
+  std::string out = "RICHMAP_THERMAL " + frame.sensor_name + " " + std::to_string(frame.width) + " " +
+                    std::to_string(frame.height);
+  AppendDouble(&out, counts.kelvin_per_count, 9);
+  AppendDouble(&out, counts.kelvin_offset, 6);
+  out += " " + EncodeBase64(png->data(), png->size());
+  AppendStamp(&out, frame.stamp_seconds, host);
+  return out;
+}
+
+std::string FormatCamera(const CameraFrame& frame, bool with_image, const std::string& host) {
+  std::string out = "RICHMAP_CAMERA " + frame.sensor_name + " " + std::to_string(frame.width) + " " +
+                    std::to_string(frame.height);
+  if (!frame.has_detections) {
+    out += " -";
+  } else {
+    out += " " + std::to_string(frame.detections.size());
+    for (const Detection& d : frame.detections) {
+      out += std::string(" ") + ToString(d.object_class);
+      AppendDouble(&out, d.score, 4);
+      AppendDouble(&out, d.box_pixels.x, 2);
+      AppendDouble(&out, d.box_pixels.y, 2);
+      AppendDouble(&out, d.box_pixels.width, 2);
+      AppendDouble(&out, d.box_pixels.height, 2);
+    }
+  }
+  out += " ";
+  out += with_image && frame.jpeg ? EncodeBase64(frame.jpeg->data(), frame.jpeg->size()) : "-";
+  AppendStamp(&out, frame.stamp_seconds, host);
   return out;
 }
 

@@ -9,8 +9,10 @@
 #include <variant>
 
 #include "mapping/common/status.h"
+#include "mapping/sensor/camera_frame.h"
 #include "mapping/sensor/laser_scan.h"
 #include "mapping/sensor/odometry.h"
+#include "mapping/sensor/thermal_frame.h"
 
 namespace richmap::carmen {
 
@@ -23,6 +25,9 @@ struct ParseOptions {
   double flaser_no_return_meters = 81.0;
   // Largest beam count accepted (a corrupt count must not allocate gigabytes).
   int max_beams = 100000;
+  // RICHMAP_THERMAL / RICHMAP_CAMERA lines: decoded, or skipped as Unknown (a tool that maps
+  // the laser alone need not hold every frame of a log in memory).
+  bool decode_camera_lines = true;
 };
 
 struct Param {
@@ -35,7 +40,7 @@ struct Param {
 struct Unknown {
   std::string type;
 };
-using Record = std::variant<std::monostate, Param, Odometry, LaserScan, Unknown>;
+using Record = std::variant<std::monostate, Param, Odometry, LaserScan, ThermalFrame, CameraFrame, Unknown>;
 
 StatusOr<Record> ParseLine(std::string_view line, const ParseOptions& options);
 
@@ -44,5 +49,13 @@ std::string FormatOdometry(const Odometry& odometry, const std::string& host);
 // ROBOTLASER1 keeps the scan's own geometry; `odom_from_robot` is written as both the
 // laser's and the robot's pose (zeros when the log has no odometry).
 std::string FormatRobotLaser(const LaserScan& scan, const Rigid2& odom_from_robot, const std::string& host);
+
+// Our own lines for the cameras (docs/log-format.md), which CARMEN tools skip as unknown:
+//   RICHMAP_THERMAL name width height kelvin_per_count kelvin_offset png_base64 ipc_timestamp host logger_timestamp
+//   RICHMAP_CAMERA name width height (- | n {class score x y w h}*n) (jpeg_base64 | -) ipc_timestamp host logger_timestamp
+// A thermal frame in C is written as deci-kelvin counts and reads back as raw counts.
+StatusOr<std::string> FormatThermal(const ThermalFrame& frame, const std::string& host);
+// with_image false: the boxes only (`-` for the picture), a fraction of the size.
+std::string FormatCamera(const CameraFrame& frame, bool with_image, const std::string& host);
 
 }  // namespace richmap::carmen

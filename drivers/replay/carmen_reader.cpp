@@ -81,6 +81,14 @@ StatusOr<std::optional<SensorMessage>> CarmenReader::Next() {
       ++stats_.messages;
       return std::optional<SensorMessage>(std::move(*odom));
     }
+    if (auto* thermal = std::get_if<ThermalFrame>(&r)) {
+      ++stats_.messages;
+      return std::optional<SensorMessage>(std::move(*thermal));
+    }
+    if (auto* camera = std::get_if<CameraFrame>(&r)) {
+      ++stats_.messages;
+      return std::optional<SensorMessage>(std::move(*camera));
+    }
     if (auto* param = std::get_if<Param>(&r)) params_.push_back(std::move(*param));
     if (std::holds_alternative<Unknown>(r)) ++stats_.unknown_type;
   }

@@ -39,7 +39,7 @@ struct ObjectInstance {
 struct InstanceOptions {
   float min_probability = 0.5f;     // a cell belongs to an object above this
   float min_observations = 3.0f;    // and after this many looks (several views confirm)
-  int min_cells = 2;
+  int min_cells = 4;  // a bottle seen by the laser covers 7-15 cells at 5 cm; 2-3 are spill onto a wall
   double max_extent_meters = 1.0;   // larger clusters are not a bottle
   // Fragments of one object (a thin extinguisher is hit on two sides) closer than this merge.
   double merge_distance_meters = 0.3;

@@ -27,6 +27,9 @@ Status InstanceTrackerOptions::Validate() const {
   if (missing_updates_to_remove < 1 || missing_updates_to_remove > 1000) {
     return Status::Error("instance tracker: missing_updates_to_remove must be in 1..1000");
   }
+  if (confirm_updates < 1 || confirm_updates > 1000) {
+    return Status::Error("instance tracker: confirm_updates must be in 1..1000");
+  }
   return Status::Ok();
 }
 
@@ -36,15 +39,13 @@ void InstanceTracker::Update(const std::vector<ObjectInstance>& extracted,
   // Greedy nearest matching of same-class instances: objects of one class stand metres apart
   // in practice, far beyond the match distance.
   std::vector<bool> taken(extracted.size(), false);
-  std::vector<ObjectInstance> kept;
-  std::vector<int> kept_missing;
-  for (std::size_t t = 0; t < instances_.size(); ++t) {
-    const ObjectInstance& tracked = instances_[t];
+  std::vector<Track> kept;
+  for (Track& track : tracks_) {
     int match = -1;
     double best = options_.match_distance_meters;
     for (std::size_t e = 0; e < extracted.size(); ++e) {
-      if (taken[e] || extracted[e].object_class != tracked.object_class) continue;
-      const double d = (extracted[e].position_meters - tracked.position_meters).norm();
+      if (taken[e] || extracted[e].object_class != track.instance.object_class) continue;
+      const double d = (extracted[e].position_meters - track.instance.position_meters).norm();
       if (d <= best) {
         best = d;
         match = static_cast<int>(e);
@@ -53,29 +54,42 @@ void InstanceTracker::Update(const std::vector<ObjectInstance>& extracted,
     if (match >= 0) {
       taken[match] = true;
       ObjectInstance updated = extracted[match];
-      updated.id = tracked.id;
-      updated.first_seen_seconds = tracked.first_seen_seconds;
-      updated.last_seen_seconds = tracked.last_seen_seconds;
-      kept.push_back(updated);
-      kept_missing.push_back(0);
-    } else if (missing_[t] + 1 < options_.missing_updates_to_remove) {
-      kept.push_back(tracked);
-      kept_missing.push_back(missing_[t] + 1);
+      updated.id = track.instance.id;
+      updated.first_seen_seconds = track.instance.first_seen_seconds;
+      updated.last_seen_seconds = track.instance.last_seen_seconds;
+      track.instance = updated;
+      ++track.seen;
+      track.missing = 0;
+      if (!track.confirmed && track.seen >= options_.confirm_updates) {
+        track.confirmed = true;
+        track.instance.first_seen_seconds = stamp_seconds;
+        track.instance.last_seen_seconds = stamp_seconds;
+      }
+      kept.push_back(track);
+    } else if (!track.confirmed) {
+      continue;  // a tentative cluster that faded: never shown, so not "removed"
+    } else if (++track.missing < options_.missing_updates_to_remove) {
+      track.seen = 0;
+      kept.push_back(track);
     } else {
-      removed_.push_back({tracked, stamp_seconds});
+      removed_.push_back({track.instance, stamp_seconds});
       if (removed_.size() > options_.max_removed_kept) removed_.pop_front();
     }
   }
   for (std::size_t e = 0; e < extracted.size(); ++e) {
     if (taken[e]) continue;
-    ObjectInstance fresh = extracted[e];
-    fresh.id = next_id_++;
-    fresh.first_seen_seconds = stamp_seconds;
-    fresh.last_seen_seconds = stamp_seconds;
+    Track fresh;
+    fresh.instance = extracted[e];
+    fresh.instance.id = next_id_++;
+    fresh.seen = 1;
+    fresh.confirmed = options_.confirm_updates <= 1;
+    fresh.instance.first_seen_seconds = stamp_seconds;
+    fresh.instance.last_seen_seconds = stamp_seconds;
     kept.push_back(fresh);
-    kept_missing.push_back(0);
   }
-  for (ObjectInstance& instance : kept) {
+  confirmed_.clear();
+  for (Track& track : kept) {
+    ObjectInstance& instance = track.instance;
     const double reach = instance.extent_meters + 0.15;  // a cell or three beyond its cells
     for (const auto& [point, object_class] : flagged_points_in_map) {
       if (object_class == instance.object_class && (point - instance.position_meters).norm() <= reach) {
@@ -83,9 +97,9 @@ void InstanceTracker::Update(const std::vector<ObjectInstance>& extracted,
         break;
       }
     }
+    if (track.confirmed) confirmed_.push_back(instance);
   }
-  instances_ = std::move(kept);
-  missing_ = std::move(kept_missing);
+  tracks_ = std::move(kept);
 }
 
 Status RichMapperOptions::Validate() const {

@@ -35,6 +35,9 @@ struct InstanceTrackerOptions {
   // fell below the probability threshold because its place was seen empty (one missing
   // extraction may be a replay after the best particle changed).
   int missing_updates_to_remove = 3;
+  // A new instance is shown once extracted in this many consecutive updates: a box that
+  // spilt onto the wall behind a bottle makes a cluster for a view or two, then fades.
+  int confirm_updates = 3;
   std::size_t max_removed_kept = 256;
   Status Validate() const;
 };
@@ -54,13 +57,20 @@ class InstanceTracker {
   void Update(const std::vector<ObjectInstance>& extracted,
               const std::vector<std::pair<Eigen::Vector2d, ObjectClass>>& flagged_points_in_map, double stamp_seconds);
 
-  const std::vector<ObjectInstance>& instances() const { return instances_; }
+  // Confirmed instances only.
+  const std::vector<ObjectInstance>& instances() const { return confirmed_; }
   const std::deque<RemovedInstance>& removed() const { return removed_; }
 
  private:
+  struct Track {
+    ObjectInstance instance;
+    int seen = 0;     // consecutive updates it was extracted in
+    int missing = 0;  // consecutive updates it was not
+    bool confirmed = false;
+  };
   InstanceTrackerOptions options_;
-  std::vector<ObjectInstance> instances_;
-  std::vector<int> missing_;  // consecutive misses, parallel to instances_
+  std::vector<Track> tracks_;
+  std::vector<ObjectInstance> confirmed_;
   std::deque<RemovedInstance> removed_;
   int next_id_ = 1;
 };

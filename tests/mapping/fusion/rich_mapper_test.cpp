@@ -184,6 +184,7 @@ TEST_CASE("InstanceTracker keeps ids and first-seen, refreshes last-seen, remove
           "[mapping][fusion]") {
   InstanceTrackerOptions options;
   options.missing_updates_to_remove = 3;
+  options.confirm_updates = 1;
   InstanceTracker tracker(options);
   ObjectInstance cylinder;
   cylinder.object_class = ObjectClass::kGasCylinder;
@@ -227,6 +228,27 @@ TEST_CASE("InstanceTracker keeps ids and first-seen, refreshes last-seen, remove
   REQUIRE(tracker.instances().size() == 2);
   CHECK(tracker.instances()[1].id != cylinder_id);
   CHECK(tracker.instances()[1].first_seen_seconds == 15.0);
+}
+
+TEST_CASE("InstanceTracker shows an instance only once confirmed, and forgets a tentative one silently",
+          "[mapping][fusion]") {
+  InstanceTrackerOptions options;
+  options.confirm_updates = 3;
+  InstanceTracker tracker(options);
+  ObjectInstance cylinder;
+  cylinder.object_class = ObjectClass::kGasCylinder;
+  cylinder.position_meters = {2.0, 1.0};
+  ObjectInstance spill = cylinder;
+  spill.position_meters = {5.0, 1.0};
+  tracker.Update({cylinder, spill}, {}, 1.0);
+  tracker.Update({cylinder}, {}, 2.0);  // the spill fades after one view
+  CHECK(tracker.instances().empty());
+  tracker.Update({cylinder}, {}, 3.0);
+  REQUIRE(tracker.instances().size() == 1);
+  CHECK(tracker.instances()[0].position_meters.x() == 2.0);
+  CHECK(tracker.instances()[0].first_seen_seconds == 3.0);
+  for (double t = 4.0; t < 10.0; t += 1.0) tracker.Update({cylinder}, {}, t);
+  CHECK(tracker.removed().empty());  // the tentative spill was never shown, so never "removed"
 }
 
 }  // namespace

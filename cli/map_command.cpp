@@ -1,0 +1,165 @@
+// `richmap map`: the rich map of a log, offline — the same RichMapper the live server runs.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/file_text.h"
+#include "cli/flags.h"
+#include "cli/peak_memory.h"
+#include "drivers/replay/carmen_reader.h"
+#include "mapping/fusion/rich_mapper.h"
+#include "runtime/thread_pool.h"
+#include "server/export/map_image.h"
+#include "server/export/rich_layers_export.h"
+#include "server/http/api.h"
+
+namespace richmap::cli {
+
+StatusOr<TemperatureUpdate> ParseTemperatureMode(const std::string& name) {
+  if (name == "forgetting") return TemperatureUpdate::kExponentialForgetting;
+  if (name == "average") return TemperatureUpdate::kRunningAverage;
+  if (name == "last-n") return TemperatureUpdate::kLastN;
+  return Status::Error("--temperature-mode must be forgetting, average or last-n, got '" + name + "'");
+}
+
+int RunMap(const std::vector<std::string>& args) {
+  Flags flags("map",
+              "Builds the rich map of a log offline: SLAM on its laser (and odometry), the thermal camera's\n"
+              "temperatures and the visible camera's detections fused into the best particle's map\n"
+              "(RICHMAP_THERMAL / RICHMAP_CAMERA lines, docs/log-format.md; `richmap sim` writes them).\n"
+              "Writes every layer as PNG for people and lossless files for tools, and the object\n"
+              "instances as JSON:\n"
+              "  PREFIX.pgm/.yaml/.png   occupancy (ROS map_server); the YAML's origin holds for all layers\n"
+              "  PREFIX.temperature.png/.tiff, PREFIX.objects.png/.tiff, PREFIX.object_class.png\n"
+              "  PREFIX.instances.json   object instances (and those removed) in the map frame");
+  flags.String("log", "", "log with laser, odometry and camera lines (plain or .gz)", /*required=*/true);
+  flags.String("out-map", "", "output prefix", /*required=*/true);
+  flags.String("calibration", "",
+               "camera calibration YAML/JSON (docs/calibration-format.md); without it only occupancy is mapped");
+  flags.Bool("no-odometry", "ignore odometry: a correlative scan-to-map search gives the motion prior");
+  flags.Int("particles", 30, "number of particles");
+  flags.Int("seed", 1, "random seed");
+  flags.Int("threads", 0, "worker threads (0 = one per core)");
+  flags.String("temperature-mode", "forgetting", "temperature update: forgetting, average (the thesis) or last-n");
+  flags.Double("fov-degrees", 180.0, "field of view of FLASER/RLASER scans");
+  flags.Bool("strict", "stop at the first malformed log line instead of skipping it");
+  if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
+
+  RichMapperOptions options;
+  options.slam.particles = static_cast<int>(flags.GetInt("particles"));
+  options.slam.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
+  options.slam.use_odometry = !flags.GetBool("no-odometry");
+  StatusOr<TemperatureUpdate> mode = ParseTemperatureMode(flags.GetString("temperature-mode"));
+  if (!mode.ok()) {
+    std::cerr << "map: " << mode.status().message() << "\n";
+    return 2;
+  }
+  options.temperature.mode = *mode;
+  if (!flags.GetString("calibration").empty()) {
+    StatusOr<RigCalibration> calibration = LoadCalibrationFile(flags.GetString("calibration"));
+    if (!calibration.ok()) {
+      std::cerr << "map: " << calibration.status().message() << "\n";
+      return 1;
+    }
+    options.thermal = calibration->thermal;
+    options.visible = calibration->visible;
+  } else {
+    std::cerr << "map: no --calibration: camera lines cannot be placed, only occupancy is mapped\n";
+  }
+  if (Status s = options.Validate(); !s.ok()) {
+    std::cerr << "map: " << s.message() << "\n";
+    return 2;
+  }
+  carmen::ReaderOptions reader_options;
+  reader_options.parse.flaser_field_of_view_degrees = flags.GetDouble("fov-degrees");
+  reader_options.strict = flags.GetBool("strict");
+  reader_options.parse.decode_camera_lines = options.thermal || options.visible;
+  const std::string log_path = flags.GetString("log");
+  StatusOr<std::unique_ptr<carmen::CarmenReader>> reader = carmen::CarmenReader::Open(log_path, reader_options);
+  if (!reader.ok()) {
+    std::cerr << "map: " << reader.status().message() << "\n";
+    return 1;
+  }
+
+  ThreadPool pool(static_cast<int>(flags.GetInt("threads")));
+  RichMapper mapper(options, [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); });
+  const bool progress = isatty(STDERR_FILENO);
+  const auto start = std::chrono::steady_clock::now();
+  double first_stamp = -1, last_stamp = 0;
+  std::uint64_t messages = 0, refused = 0;
+  // Streamed: a log with camera frames is hundreds of MB; only the frames of the last second stay.
+  while (true) {
+    StatusOr<std::optional<SensorMessage>> next = (*reader)->Next();
+    if (!next.ok()) {
+      std::cerr << "map: " << next.status().message() << "\n";
+      return 1;
+    }
+    if (!next->has_value()) break;
+    const SensorMessage& m = **next;
+    ++messages;
+    const double stamp = StampSeconds(m);
+    if (first_stamp < 0) first_stamp = stamp;
+    last_stamp = std::max(last_stamp, stamp);
+    if (StatusOr<int> added = mapper.Add(m); !added.ok()) {
+      if (++refused <= 20) std::cerr << "map: " << log_path << ": refused " << added.status().message() << "\n";
+    }
+    if (progress && messages % 200 == 0) {
+      std::fprintf(stderr, "\r%.1f s of data, %d scans processed", stamp - first_stamp, mapper.slam().statistics().processed);
+    }
+  }
+  mapper.Flush();
+  if (progress) std::fprintf(stderr, "\n");
+  for (const auto& e : (*reader)->errors()) std::cerr << "map: skipped " << e << "\n";
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (mapper.slam().statistics().processed == 0) {
+    std::cerr << "map: " << log_path << ": no scan could be mapped\n";
+    return 1;
+  }
+
+  const std::string prefix = flags.GetString("out-map");
+  const GridImage occupancy = RenderOccupancy(mapper.best().grid, 205);
+  if (Status s = server::WriteOccupancyMap(occupancy, prefix); !s.ok()) {
+    std::cerr << "map: " << s.message() << "\n";
+    return 1;
+  }
+  if (Status s = server::WriteRichLayers(occupancy.geometry, mapper.temperature(), mapper.objects(), prefix); !s.ok()) {
+    std::cerr << "map: " << s.message() << "\n";
+    return 1;
+  }
+  const std::vector<RemovedInstance> removed(mapper.removed_instances().begin(), mapper.removed_instances().end());
+  const nlohmann::json instances = {{"frame", "map"},
+                                    {"units", "meters, seconds (log stamps)"},
+                                    {"log", log_path},
+                                    {"instances", server::ObjectsJson(mapper.instances())},
+                                    {"removed", server::RemovedObjectsJson(removed)}};
+  std::ofstream out(prefix + ".instances.json");
+  out << instances.dump(2) << "\n";
+  out.flush();
+  if (!out) {
+    std::cerr << "map: cannot write " << prefix << ".instances.json\n";
+    return 1;
+  }
+
+  const SlamStatistics& st = mapper.slam().statistics();
+  const InputErrors& errors = mapper.errors();
+  const double data_seconds = last_stamp - first_stamp;
+  std::fprintf(stderr,
+               "map: %llu messages; %d scans, %d processed; refused %llu scans, %llu thermal and %llu camera frames; "
+               "%zu object instances (%zu removed); %.1f s of data in %.1f s wall (%.1fx real time); peak memory %.0f MB\n",
+               static_cast<unsigned long long>(messages), st.scans, st.processed,
+               static_cast<unsigned long long>(errors.scans), static_cast<unsigned long long>(errors.thermal_frames),
+               static_cast<unsigned long long>(errors.camera_frames), mapper.instances().size(), removed.size(),
+               data_seconds, wall, data_seconds / std::max(wall, 1e-9), PeakMemoryMegabytes());
+  std::fprintf(stderr, "map: wrote %s.{pgm,yaml,png,temperature.png,temperature.tiff,objects.png,objects.tiff,object_class.png,instances.json}\n",
+               prefix.c_str());
+  return 0;
+}
+
+}  // namespace richmap::cli
