@@ -1,27 +1,44 @@
 #include "mapping/fusion/object_fusion.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
 namespace richmap {
 
 ObjectObservations FuseObjects(const LaserScan& scan, const std::vector<Detection>& detections,
-                               const BeamProjector& projector) {
+                               const BeamProjector& projector, double object_depth_meters) {
   ObjectObservations observations;
   const Rigid2 robot_from_laser{scan.robot_from_laser.x_meters, scan.robot_from_laser.y_meters,
                                 scan.robot_from_laser.yaw_radians};
-  for (const ProjectedBeam& b : projector.Project(scan)) {
+  const std::vector<ProjectedBeam> beams = projector.Project(scan);
+  // A box is a rectangle around the object: beside a bottle it also covers the wall behind.
+  // The object is the nearest thing in its box, so only beams within object_depth_meters of
+  // the box's nearest beam are the object; the rest see background.
+  std::vector<double> nearest(detections.size(), std::numeric_limits<double>::infinity());
+  for (const ProjectedBeam& b : beams) {
     if (!b.visible) continue;
-    ObjectClass object_class = ObjectClass::kNone;
-    float best = -1.0f;
-    for (const Detection& d : detections) {
-      if (d.box_pixels.contains(cv::Point2d(b.pixel.x(), b.pixel.y())) && d.score > best) {
-        best = d.score;
-        object_class = d.object_class;
+    for (std::size_t d = 0; d < detections.size(); ++d) {
+      if (detections[d].box_pixels.contains(cv::Point2d(b.pixel.x(), b.pixel.y()))) {
+        nearest[d] = std::min(nearest[d], static_cast<double>(scan.range_meters[b.beam]));
       }
     }
+  }
+  for (const ProjectedBeam& b : beams) {
+    if (!b.visible) continue;
     const double r = scan.range_meters[b.beam], a = scan.BeamAngleRadians(b.beam);
+    ObjectClass object_class = ObjectClass::kNone;
+    float best = -1.0f;
+    for (std::size_t d = 0; d < detections.size(); ++d) {
+      const Detection& detection = detections[d];
+      if (detection.score > best && r <= nearest[d] + object_depth_meters &&
+          detection.box_pixels.contains(cv::Point2d(b.pixel.x(), b.pixel.y()))) {
+        best = detection.score;
+        object_class = detection.object_class;
+      }
+    }
     const Eigen::Vector2d point = robot_from_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
     observations.push_back({point.cast<float>(), object_class});
   }

@@ -21,8 +21,10 @@ struct ObjectObservation {
 };
 using ObjectObservations = std::vector<ObjectObservation>;
 
+// Beams in a box but more than object_depth_meters behind the box's nearest beam see the
+// background beside the object, not the object (a gas cylinder is 0.3-0.4 m across).
 ObjectObservations FuseObjects(const LaserScan& scan, const std::vector<Detection>& detections,
-                               const BeamProjector& projector);
+                               const BeamProjector& projector, double object_depth_meters = 0.5);
 
 struct ObjectInstance {
   ObjectClass object_class = ObjectClass::kNone;
@@ -39,7 +41,7 @@ struct ObjectInstance {
 struct InstanceOptions {
   float min_probability = 0.5f;     // a cell belongs to an object above this
   float min_observations = 3.0f;    // and after this many looks (several views confirm)
-  int min_cells = 4;  // a bottle seen by the laser covers 7-15 cells at 5 cm; 2-3 are spill onto a wall
+  int min_cells = 2;  // an extinguisher against a wall may show only two cells to the laser
   double max_extent_meters = 1.0;   // larger clusters are not a bottle
   // Fragments of one object (a thin extinguisher is hit on two sides) closer than this merge.
   double merge_distance_meters = 0.3;

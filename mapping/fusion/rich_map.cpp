@@ -25,9 +25,21 @@ void InsertTemperatures(const TrajectoryNode& node, const TemperatureLayerOption
 
 void InsertObjects(const TrajectoryNode& node, const ObjectLayerOptions& options, ObjectGrid* grid) {
   if (!node.readings.objects) return;
+  const Eigen::Vector2i laser_cell =
+      node.scan ? grid->CellOf((node.pose * RobotFromLaser(*node.scan)).translation()) : Eigen::Vector2i(0, 0);
   for (const ObjectObservation& o : *node.readings.objects) {
-    ObserveObject(options, grid->CellOf(node.pose * o.point_in_robot.cast<double>()),
-                  static_cast<std::uint8_t>(o.object_class), grid);
+    const Eigen::Vector2i end = grid->CellOf(node.pose * o.point_in_robot.cast<double>());
+    // A beam the camera watched that passes through an object's cells saw them empty: that is
+    // how a bottle carried away fades (its beams now end on the wall behind). The last
+    // cells before the endpoint are the surface's own blur and are left alone.
+    if (node.scan) {
+      ForEachCellBefore(laser_cell, end, [&](const Eigen::Vector2i& cell) {
+        if ((cell - end).cwiseAbs().maxCoeff() <= options.surface_cells) return;
+        const ObjectCell& c = grid->Get(cell);
+        if (c.hits > 0.0f) ObserveObject(options, cell, 0, grid);
+      });
+    }
+    ObserveObject(options, end, static_cast<std::uint8_t>(o.object_class), grid);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 
 #include <Eigen/Core>
 
@@ -30,6 +31,28 @@ struct GridGeometry {
   }
   std::int64_t cell_count() const { return static_cast<std::int64_t>(width_cells) * height_cells; }
 };
+
+// Calls visit(cell) for every cell on the Bresenham line from `start` to `end`, `end`
+// excluded: the cells a beam passes through before the one it ends in.
+template <typename Visit>
+void ForEachCellBefore(const Eigen::Vector2i& start, const Eigen::Vector2i& end, Visit&& visit) {
+  int x = start.x(), y = start.y();
+  const int dx = std::abs(end.x() - x), dy = -std::abs(end.y() - y);
+  const int sx = x < end.x() ? 1 : -1, sy = y < end.y() ? 1 : -1;
+  int error = dx + dy;
+  while (x != end.x() || y != end.y()) {
+    visit(Eigen::Vector2i(x, y));
+    const int e2 = 2 * error;
+    if (e2 >= dy) {
+      error += dy;
+      x += sx;
+    }
+    if (e2 <= dx) {
+      error += dx;
+      y += sy;
+    }
+  }
+}
 
 // Occupancy cell values used for ground truth and exported maps; "unknown" has a name.
 enum class CellOccupancy : std::uint8_t { kFree = 0, kOccupied = 100, kUnknown = 255 };

@@ -39,25 +39,12 @@ void InsertScan(const LaserScan& scan, const Rigid2& map_from_robot, const Inser
     const double angle = map_from_laser.theta_radians + scan.BeamAngleRadians(i);
     const Eigen::Vector2d end_point = map_from_laser.translation() + length * Eigen::Vector2d(std::cos(angle), std::sin(angle));
     const Eigen::Vector2i end = grid->CellOf(end_point);
-    // Bresenham from the laser's cell to the endpoint's; every cell but the last is free.
-    int x = start.x(), y = start.y();
-    const int dx = std::abs(end.x() - x), dy = -std::abs(end.y() - y);
-    const int sx = x < end.x() ? 1 : -1, sy = y < end.y() ? 1 : -1;
-    int error = dx + dy;
-    while (x != end.x() || y != end.y()) {
-      OccupancyCell& c = grid->Mutable({x, y});
+    // Every cell the beam passes through before its endpoint's is free.
+    ForEachCellBefore(start, end, [&](const Eigen::Vector2i& cell) {
+      OccupancyCell& c = grid->Mutable(cell);
       Clamp(options.clamp_visits, &c);
       if (c.visits < 65535) ++c.visits;
-      const int e2 = 2 * error;
-      if (e2 >= dy) {
-        error += dy;
-        x += sx;
-      }
-      if (e2 <= dx) {
-        error += dx;
-        y += sy;
-      }
-    }
+    });
     OccupancyCell& c = grid->Mutable(end);
     Clamp(options.clamp_visits, &c);
     if (c.visits < 65535) ++c.visits;

@@ -55,6 +55,7 @@ Status ObserveTemperature(const TemperatureLayerOptions& options, const Eigen::V
 
 Status ObjectLayerOptions::Validate() const {
   if (clamp_observations < 1 || clamp_observations > 60000) return Status::Error("objects.clamp_observations: must be 1..60000");
+  if (surface_cells < 0 || surface_cells > 20) return Status::Error("objects.surface_cells: must be 0..20");
   return Status::Ok();
 }
 

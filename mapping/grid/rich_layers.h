@@ -53,12 +53,17 @@ using TemperatureGrid = TiledGrid<TemperatureCell>;
 Status ObserveTemperature(const TemperatureLayerOptions& options, const Eigen::Vector2i& cell, float celsius,
                           double stamp_seconds, TemperatureGrid* grid);
 
-// Object probability: of the observations of a cell (a beam ending in it with the camera
-// looking), how many fell inside a detection box of a class. The history is clamped to
-// `clamp_observations`, so each empty observation multiplies the probability by
-// (clamp - 1) / clamp: with the default 10, a removed object falls below one half after 7.
+// Object probability: of the observations of a cell with the camera looking — a beam ending
+// in it, or passing through it — how many ended in it inside a detection box of a class. The
+// history is clamped to `clamp_observations`, so each empty observation multiplies the
+// probability by (clamp - 1) / clamp: with the default 10, a removed object's cells fall
+// below one half after 7 empty observations (a pass or two of the robot), and its instance
+// goes 3 updates later (InstanceTrackerOptions).
 struct ObjectLayerOptions {
   int clamp_observations = 10;
+  // A beam passing through a cell within this many cells of its endpoint does not count as
+  // seeing it empty: at 5 cm the surface it hit is blurred over a cell or two.
+  int surface_cells = 2;
   Status Validate() const;
 };
 
