@@ -28,4 +28,58 @@ inline sim::World SquareRoom(double half_size_meters) {
   return world;
 }
 
+// The thesis's experiments in one small room, quickly: a 10 x 6 m room with a free-standing
+// partition in its middle, a gas cylinder and an extinguisher; the robot loops around the
+// partition at 1 m/s (20 s a lap). At t+1 = 25 s the east wall catches fire (20 -> 150 C at
+// once), at t+2 = 50 s the cylinder is carried away, at 75 s the partition collapses.
+inline sim::World ChangingRoom() {
+  sim::World world;
+  world.name = "changing_room";
+  const struct {
+    const char* id;
+    Eigen::Vector2d a, b;
+  } walls[] = {{"south", {-5, -3}, {5, -3}}, {"east", {5, -3}, {5, 3}},       {"north", {5, 3}, {-5, 3}},
+               {"west", {-5, 3}, {-5, -3}},  {"partition", {0, -0.6}, {0, 0.6}}};
+  for (const auto& w : walls) {
+    sim::Wall wall;
+    wall.id = w.id;
+    wall.points = {w.a, w.b};
+    world.walls.push_back(wall);
+  }
+  sim::WorldObject cylinder;
+  cylinder.id = "cylinder";
+  cylinder.kind = sim::ObjectKind::kGasCylinder;
+  cylinder.position_meters = {-3.5, 2.2};
+  cylinder.colour = {40, 120, 60};
+  world.objects.push_back(cylinder);
+  sim::WorldObject extinguisher;
+  extinguisher.id = "extinguisher";
+  extinguisher.kind = sim::ObjectKind::kFireExtinguisher;
+  extinguisher.position_meters = {3.5, -2.2};
+  extinguisher.radius_meters = 0.1;
+  extinguisher.height_meters = 0.6;
+  extinguisher.colour = {200, 20, 20};
+  world.objects.push_back(extinguisher);
+  sim::Event fire;
+  fire.time_seconds = 25.0;
+  fire.type = sim::Event::Type::kHeat;
+  fire.wall_indices = {1};
+  fire.temperature_celsius = 150.0;
+  sim::Event removal;
+  removal.time_seconds = 50.0;
+  removal.type = sim::Event::Type::kRemoveObject;
+  removal.object_index = 0;
+  sim::Event collapse;
+  collapse.time_seconds = 75.0;
+  collapse.type = sim::Event::Type::kCollapseWall;
+  collapse.wall_indices = {4};
+  world.events = {fire, removal, collapse};
+  world.robot.start = Rigid2{-2.5, -1.5, 0.0};
+  world.robot.max_linear_speed_meters_per_second = 1.0;
+  world.robot.max_angular_speed_radians_per_second = DegreesToRadians(90.0);
+  world.robot.waypoints = {{2.5, -1.5}, {2.5, 1.5}, {-2.5, 1.5}, {-2.5, -1.5}};
+  world.robot.loop = true;
+  return world;
+}
+
 }  // namespace richmap::testing

@@ -7,6 +7,7 @@
 #include "mapping/evaluation/trajectory_metrics.h"
 #include "mapping/fusion/rich_map.h"
 #include "tests/support/estimate_recorder.h"
+#include "tests/support/wall_truth.h"
 
 namespace richmap {
 namespace {
@@ -59,23 +60,10 @@ TEST_CASE("Mapped wall temperatures match the world within 2 C, and the hot wall
           const TemperatureCell& c = layer.Get(cell);
           if (!c.known()) continue;
           const Eigen::Vector2d p = truth_from_map * layer.CellCenter(cell);
-          double best_distance = 1e9, wall_celsius = 0.0;
-          int wall_index = -1;
-          for (std::size_t w = 0; w < world.walls.size(); ++w) {
-            if (!state.wall_standing[w]) continue;
-            const auto& pts = world.walls[w].points;
-            for (std::size_t k = 1; k < pts.size(); ++k) {
-              const Eigen::Vector2d e = pts[k] - pts[k - 1];
-              const double u = std::clamp((p - pts[k - 1]).dot(e) / e.squaredNorm(), 0.0, 1.0);
-              const double d = (pts[k - 1] + u * e - p).norm();
-              if (d < best_distance) {
-                best_distance = d;
-                wall_celsius = state.wall_temperature_celsius[w];
-                wall_index = static_cast<int>(w);
-              }
-            }
-          }
-          if (best_distance > 0.15) continue;  // an object or a stray point, not a wall cell
+          const std::optional<testing::WallAtPoint> wall = testing::NearestWall(world, state, p, 0.15);
+          if (!wall) continue;  // an object or a stray point, not a wall cell
+          const double wall_celsius = wall->celsius;
+          const int wall_index = wall->wall_index;
           error_sum += std::abs(c.celsius - wall_celsius);
           ++cells;
           if (world.walls[wall_index].id == "hall_east") {
