@@ -2,7 +2,7 @@
 add_library(richmap_cli_flags STATIC flags.cpp)
 target_link_libraries(richmap_cli_flags PUBLIC richmap_mapping)
 
-add_executable(richmap main.cpp serve_command.cpp sim_command.cpp eval_command.cpp slam_command.cpp map_command.cpp live_mapper.cpp)
+add_executable(richmap main.cpp serve_command.cpp sim_command.cpp eval_command.cpp slam_command.cpp map_command.cpp fusion_flags.cpp live_mapper.cpp)
 target_compile_definitions(richmap PRIVATE RICHMAP_WEBUI_DIR="${CMAKE_SOURCE_DIR}/webui")
 target_link_libraries(richmap PRIVATE richmap_cli_flags richmap_simulator richmap_replay richmap_server richmap_export)
 # The executable sits at the top of the build folder: `build/richmap`.

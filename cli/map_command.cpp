@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "cli/file_text.h"
 #include "cli/flags.h"
+#include "cli/fusion_flags.h"
 #include "cli/peak_memory.h"
 #include "drivers/replay/carmen_reader.h"
 #include "mapping/fusion/rich_mapper.h"
@@ -21,13 +21,6 @@
 #include "server/http/api.h"
 
 namespace richmap::cli {
-
-StatusOr<TemperatureUpdate> ParseTemperatureMode(const std::string& name) {
-  if (name == "forgetting") return TemperatureUpdate::kExponentialForgetting;
-  if (name == "average") return TemperatureUpdate::kRunningAverage;
-  if (name == "last-n") return TemperatureUpdate::kLastN;
-  return Status::Error("--temperature-mode must be forgetting, average or last-n, got '" + name + "'");
-}
 
 int RunMap(const std::vector<std::string>& args) {
   Flags flags("map",
@@ -41,13 +34,11 @@ int RunMap(const std::vector<std::string>& args) {
               "  PREFIX.instances.json   object instances (and those removed) in the map frame");
   flags.String("log", "", "log with laser, odometry and camera lines (plain or .gz)", /*required=*/true);
   flags.String("out-map", "", "output prefix", /*required=*/true);
-  flags.String("calibration", "",
-               "camera calibration YAML/JSON (docs/calibration-format.md); without it only occupancy is mapped");
   flags.Bool("no-odometry", "ignore odometry: a correlative scan-to-map search gives the motion prior");
   flags.Int("particles", 30, "number of particles");
   flags.Int("seed", 1, "random seed");
   flags.Int("threads", 0, "worker threads (0 = one per core)");
-  flags.String("temperature-mode", "forgetting", "temperature update: forgetting, average (the thesis) or last-n");
+  AddFusionFlags(&flags);
   flags.Double("fov-degrees", 180.0, "field of view of FLASER/RLASER scans");
   flags.Bool("strict", "stop at the first malformed log line instead of skipping it");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
@@ -56,21 +47,13 @@ int RunMap(const std::vector<std::string>& args) {
   options.slam.particles = static_cast<int>(flags.GetInt("particles"));
   options.slam.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
   options.slam.use_odometry = !flags.GetBool("no-odometry");
-  StatusOr<TemperatureUpdate> mode = ParseTemperatureMode(flags.GetString("temperature-mode"));
-  if (!mode.ok()) {
-    std::cerr << "map: " << mode.status().message() << "\n";
-    return 2;
+  StatusOr<FusionSetup> fusion = FusionFromFlags(flags, std::nullopt);
+  if (!fusion.ok()) {
+    std::cerr << "map: " << fusion.status().message() << "\n";
+    return 1;
   }
-  options.temperature.mode = *mode;
-  if (!flags.GetString("calibration").empty()) {
-    StatusOr<RigCalibration> calibration = LoadCalibrationFile(flags.GetString("calibration"));
-    if (!calibration.ok()) {
-      std::cerr << "map: " << calibration.status().message() << "\n";
-      return 1;
-    }
-    options.thermal = calibration->thermal;
-    options.visible = calibration->visible;
-  } else {
+  ApplyFusion(*fusion, &options);
+  if (!fusion->calibration) {
     std::cerr << "map: no --calibration: camera lines cannot be placed, only occupancy is mapped\n";
   }
   if (Status s = options.Validate(); !s.ok()) {
@@ -89,7 +72,8 @@ int RunMap(const std::vector<std::string>& args) {
   }
 
   ThreadPool pool(static_cast<int>(flags.GetInt("threads")));
-  RichMapper mapper(options, [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); });
+  RichMapper mapper(options, [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); },
+                    fusion->detector);
   const bool progress = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   double first_stamp = -1, last_stamp = 0;

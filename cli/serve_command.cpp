@@ -11,6 +11,7 @@
 #include "mapping/sensor/jpeg_codec.h"
 #include "server/video/video_frame.h"
 #include "cli/file_text.h"
+#include "cli/fusion_flags.h"
 #include "cli/flags.h"
 #include "drivers/replay/replay_source.h"
 #include "drivers/simulator/simulator_source.h"
@@ -74,7 +75,7 @@ int RunServe(const std::vector<std::string>& args) {
   flags.Double("tile-rate", 5.0, "map tile updates per second to each viewer (coalesced)");
   flags.Double("thermal-min", 0.0, "thermal feed palette: C at the cold end");
   flags.Double("thermal-max", 150.0, "thermal feed palette: C at the hot end");
-  flags.String("calibration", "", "camera calibration YAML/JSON (docs/calibration-format.md); default: the simulator's own");
+  AddFusionFlags(&flags);
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
   if (flags.WasGiven("sim") && flags.WasGiven("replay")) {
     std::cerr << "serve: give --sim or --replay, not both\n";
@@ -82,7 +83,7 @@ int RunServe(const std::vector<std::string>& args) {
   }
 
   std::unique_ptr<SensorSource> source;
-  RigCalibration calibration;  // the simulator's own; a replayed log's comes from --calibration
+  std::optional<RigCalibration> simulator_calibration;  // a replayed log's comes from --calibration
   sim::SimulatorSource* simulator_source = nullptr;
   std::string source_description;
   if (!flags.GetString("replay").empty()) {
@@ -115,7 +116,7 @@ int RunServe(const std::vector<std::string>& args) {
       return 1;
     }
     source_description = "simulated world '" + world->name + "'";
-    calibration = sim::TrueCalibration(*options);
+    simulator_calibration = sim::TrueCalibration(*options);
     auto simulator = std::make_unique<sim::Simulator>(std::move(world).value(), *options,
                                                       static_cast<std::uint64_t>(flags.GetInt("seed")));
     sim::SimulatorSourceOptions source_options;
@@ -174,23 +175,20 @@ int RunServe(const std::vector<std::string>& args) {
     std::cerr << "serve: --thermal-max must be above --thermal-min\n";
     return 2;
   }
-  if (!flags.GetString("calibration").empty()) {
-    StatusOr<RigCalibration> loaded = LoadCalibrationFile(flags.GetString("calibration"));
-    if (!loaded.ok()) {
-      std::cerr << "serve: " << loaded.status().message() << "\n";
-      return 1;
-    }
-    calibration = *loaded;
+  StatusOr<FusionSetup> fusion = FusionFromFlags(flags, simulator_calibration);
+  if (!fusion.ok()) {
+    std::cerr << "serve: " << fusion.status().message() << "\n";
+    return 1;
   }
   RichMapperOptions mapper_options;
   mapper_options.slam = slam_options;
-  mapper_options.thermal = calibration.thermal;
-  mapper_options.visible = calibration.visible;
+  ApplyFusion(*fusion, &mapper_options);
   if (Status s = mapper_options.Validate(); !s.ok()) {
     std::cerr << "serve: " << s.message() << "\n";
     return 2;
   }
-  LiveMapper mapper(mapper_options);
+  LiveMapper mapper(mapper_options, fusion->detector);
+  const bool detect_on_frames = fusion->detector != nullptr;
 
   server::LiveSources live;
   live.snapshot = [&mapper] { return mapper.Latest(); };
@@ -277,6 +275,8 @@ int RunServe(const std::vector<std::string>& args) {
         CameraFrame boxes_only = *frame;  // the mapper needs the boxes, not the pixels
         boxes_only.jpeg.reset();
         mapper.Push(std::move(boxes_only));
+      } else if (detect_on_frames) {
+        mapper.Push(std::move(message));  // the detector runs on the pixels, on the mapper's thread
       }
     }
   });
