@@ -20,28 +20,39 @@ std::uint32_t GetU32(const std::vector<std::uint8_t>& in, std::size_t at) {
 
 }  // namespace
 
-TileBytes RenderOccupancyTile(const OccupancyGrid& grid, int tile_x, int tile_y) {
+// Fills a wire tile from its storage tiles, cell by cell through `byte_of`.
+template <typename Grid, typename ByteOf>
+TileBytes RenderWireTile(const Grid& grid, int tile_x, int tile_y, ByteOf byte_of) {
+  constexpr int kStorage = Grid::kTileSize;
   TileBytes bytes;
   bytes.fill(kUnknownByte);
-  const OccupancyGrid::Tile* tile = grid.FindTile(tile_x, tile_y);
-  if (tile == nullptr) return bytes;
-  for (std::size_t i = 0; i < kTileBytes; ++i) {
-    const OccupancyCell& c = (*tile)[i];
-    if (c.known()) bytes[i] = static_cast<std::uint8_t>(254.0f * (1.0f - c.occupancy()) + 0.5f);
+  for (int sy = 0; sy < kStorageTilesPerWireTile; ++sy) {
+    for (int sx = 0; sx < kStorageTilesPerWireTile; ++sx) {
+      const auto* tile = grid.FindTile(tile_x * kStorageTilesPerWireTile + sx, tile_y * kStorageTilesPerWireTile + sy);
+      if (tile == nullptr) continue;
+      for (int r = 0; r < kStorage; ++r) {
+        for (int c = 0; c < kStorage; ++c) {
+          const auto& cell = (*tile)[static_cast<std::size_t>(r) * kStorage + c];
+          if (cell.known()) {
+            bytes[static_cast<std::size_t>(sy * kStorage + r) * kTileCells + sx * kStorage + c] = byte_of(cell);
+          }
+        }
+      }
+    }
   }
   return bytes;
 }
 
+TileBytes RenderOccupancyTile(const OccupancyGrid& grid, int tile_x, int tile_y) {
+  return RenderWireTile(grid, tile_x, tile_y, [](const OccupancyCell& c) {
+    return static_cast<std::uint8_t>(254.0f * (1.0f - c.occupancy()) + 0.5f);
+  });
+}
+
 TileBytes RenderTemperatureTile(const TemperatureGrid& grid, int tile_x, int tile_y) {
-  TileBytes bytes;
-  bytes.fill(kUnknownByte);
-  const TemperatureGrid::Tile* tile = grid.FindTile(tile_x, tile_y);
-  if (tile == nullptr) return bytes;
-  for (std::size_t i = 0; i < kTileBytes; ++i) {
-    const TemperatureCell& c = (*tile)[i];
-    if (c.known()) bytes[i] = static_cast<std::uint8_t>(std::clamp(std::lround((c.celsius + 20.0f) / 2.0f), 0L, 254L));
-  }
-  return bytes;
+  return RenderWireTile(grid, tile_x, tile_y, [](const TemperatureCell& c) {
+    return static_cast<std::uint8_t>(std::clamp(std::lround((c.celsius + 20.0f) / 2.0f), 0L, 254L));
+  });
 }
 
 float TemperatureFromByte(std::uint8_t value) { return value * 2.0f - 20.0f; }

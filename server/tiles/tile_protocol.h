@@ -15,7 +15,18 @@
 
 namespace richmap::server {
 
-constexpr int kTileCells = OccupancyGrid::kTileSize;  // the wire tile is the storage tile
+// The wire tile: 128 cells square (6.4 m at 5 cm), 2 x 2 storage tiles. Storage tiles are
+// smaller so copy-on-write copies little per scan; wire tiles are larger so a viewer's keyframe
+// of a building is a few dozen messages, not hundreds.
+constexpr int kTileCells = 128;
+constexpr int kStorageTilesPerWireTile = kTileCells / OccupancyGrid::kTileSize;
+static_assert(kTileCells % OccupancyGrid::kTileSize == 0, "a wire tile is whole storage tiles");
+static_assert(TemperatureGrid::kTileSize == OccupancyGrid::kTileSize, "layers share the tile size");
+// The wire tile holding a storage tile (floor division: tiles go negative).
+constexpr int WireTileOf(int storage_tile) {
+  return storage_tile >= 0 ? storage_tile / kStorageTilesPerWireTile
+                           : -((-storage_tile + kStorageTilesPerWireTile - 1) / kStorageTilesPerWireTile);
+}
 constexpr std::size_t kTileBytes = static_cast<std::size_t>(kTileCells) * kTileCells;
 using TileBytes = std::array<std::uint8_t, kTileBytes>;
 
@@ -24,6 +35,7 @@ enum class Layer : std::uint8_t { kOccupancy = 0, kTemperature = 1, kObjects = 2
 // Occupancy cell bytes: 0 = always hit .. 254 = always free, 255 = never seen. Row 0 is the
 // tile's lowest y (south); within a row, x grows east.
 constexpr std::uint8_t kUnknownByte = 255;
+// tile_x, tile_y: wire tile coordinates.
 TileBytes RenderOccupancyTile(const OccupancyGrid& grid, int tile_x, int tile_y);
 
 // Temperature cell bytes: 2 C steps from -20 C (byte = round((T + 20) / 2), so 0..254 spans

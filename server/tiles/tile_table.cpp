@@ -16,17 +16,28 @@ template <typename Grid, typename Render>
 void TileTable::UpdateLayer(const Grid& grid, Layer layer, double stamp_seconds, Render render,
                             std::vector<TileKey>* changed) {
   const Eigen::Vector2i t0 = grid.min_tile(), n = grid.tile_count();
-  for (int ty = t0.y(); ty < t0.y() + n.y(); ++ty) {
-    for (int tx = t0.x(); tx < t0.x() + n.x(); ++tx) {
-      const void* identity = grid.TileIdentity(tx, ty);
-      if (identity == nullptr) continue;
-      const TileKey key{layer, tx, ty};
+  if (n.x() <= 0 || n.y() <= 0) return;
+  const int w0x = WireTileOf(t0.x()), w1x = WireTileOf(t0.x() + n.x() - 1);
+  const int w0y = WireTileOf(t0.y()), w1y = WireTileOf(t0.y() + n.y() - 1);
+  for (int wy = w0y; wy <= w1y; ++wy) {
+    for (int wx = w0x; wx <= w1x; ++wx) {
+      decltype(Entry::identity) identity{};
+      bool any = false;
+      for (int sy = 0; sy < kStorageTilesPerWireTile; ++sy) {
+        for (int sx = 0; sx < kStorageTilesPerWireTile; ++sx) {
+          const void* id = grid.TileIdentity(wx * kStorageTilesPerWireTile + sx, wy * kStorageTilesPerWireTile + sy);
+          identity[sy * kStorageTilesPerWireTile + sx] = id;
+          any |= id != nullptr;
+        }
+      }
+      if (!any) continue;
+      const TileKey key{layer, wx, wy};
       Entry& e = entries_[key];
       if (e.identity == identity) continue;
       e.identity = identity;
       e.version = next_version_++;
       e.stamp_seconds = stamp_seconds;
-      e.history.emplace_back(e.version, std::make_shared<const TileBytes>(render(tx, ty)));
+      e.history.emplace_back(e.version, std::make_shared<const TileBytes>(render(wx, wy)));
       if (e.history.size() > kHistory) e.history.pop_front();
       e.encoded.clear();
       changed->push_back(key);

@@ -5,6 +5,7 @@
 // Each message is encoded once and shared by every viewer at the same base version.
 // Owned by the network thread.
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -44,7 +45,8 @@ class TileTable {
   struct Entry {
     std::uint32_t version = 0;
     double stamp_seconds = 0.0;
-    const void* identity = nullptr;
+    // The storage tiles' identities: copy-on-write gives a written tile a new one.
+    std::array<const void*, kStorageTilesPerWireTile * kStorageTilesPerWireTile> identity{};
     std::deque<std::pair<std::uint32_t, std::shared_ptr<const TileBytes>>> history;  // newest last
     std::map<std::uint32_t, Message> encoded;  // by base version, for the current version
   };

@@ -64,7 +64,7 @@ TEST_CASE("The map endpoints export the snapshot to scale, and refuse before the
   const auto j = nlohmann::json::parse(meta.body);
   CHECK(j["version"] == 4);
   CHECK(j["resolution_meters"] == Approx(0.05));
-  CHECK(j["width_cells"].get<int>() % 64 == 0);
+  CHECK(j["width_cells"].get<int>() % 64 == 0);  // whole storage tiles
 
   const HttpResponse png = router.Handle({"GET", "/api/v1/map/occupancy.png", ""});
   REQUIRE(png.status == 200);

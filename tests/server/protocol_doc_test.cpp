@@ -58,16 +58,16 @@ TEST_CASE("Every example in PROTOCOL.md parses", "[server][protocol]") {
   CHECK(key->stamp_seconds == 41.25);
   StatusOr<TileBytes> cells = ApplyTileMessage(*key, nullptr);
   REQUIRE(cells.ok());
-  CHECK((*cells)[10 * 64 + 33] == 0);
-  CHECK((*cells)[11 * 64 + 5] == kUnknownByte);
+  CHECK((*cells)[10 * kTileCells + 33] == 0);
+  CHECK((*cells)[11 * kTileCells + 5] == kUnknownByte);
   StatusOr<TileMessage> diff = ParseTileMessage(FromHex(hex_blocks[1]));
   REQUIRE(diff.ok());
   CHECK_FALSE(diff->keyframe);
   CHECK(diff->base_version == 7);
   StatusOr<TileBytes> next = ApplyTileMessage(*diff, &*cells);
   REQUIRE(next.ok());
-  CHECK((*next)[11 * 64 + 5] == 254);
-  CHECK((*next)[10 * 64 + 33] == 0);
+  CHECK((*next)[11 * kTileCells + 5] == 254);
+  CHECK((*next)[10 * kTileCells + 33] == 0);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // Tiles: decodes the server's tile messages (server/protocol/PROTOCOL.md) and keeps each
 // tile's cell bytes and an image of it. A diff is the XOR against the version held here.
 const HEADER_BYTES = 32;
-export const TILE_CELLS = 64;
+export const TILE_CELLS = 128;  // PROTOCOL.md: a wire tile is 128 cells square
 
 async function inflate(bytes) {
   const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream('deflate'));
