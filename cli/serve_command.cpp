@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <mutex>
 
@@ -76,6 +77,11 @@ int RunServe(const std::vector<std::string>& args) {
   flags.Double("thermal-min", 0.0, "thermal feed palette: C at the cold end");
   flags.Double("thermal-max", 150.0, "thermal feed palette: C at the hot end");
   AddFusionFlags(&flags);
+  flags.String("tls-cert", "", "PEM certificate chain: serve https and wss on the same port as http (certs/make-dev-cert.sh)");
+  flags.String("tls-key", "", "PEM private key of --tls-cert");
+  flags.String("commander-token", "",
+               "clients must present this token (?token=, or Authorization: Bearer) to drive or export; "
+               "without one every client commands. Default: $RICHMAP_COMMANDER_TOKEN");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
   if (flags.WasGiven("sim") && flags.WasGiven("replay")) {
     std::cerr << "serve: give --sim or --replay, not both\n";
@@ -162,6 +168,25 @@ int RunServe(const std::vector<std::string>& args) {
     std::cerr << s.message() << "\n";
     return 2;
   }
+  if (flags.GetString("tls-cert").empty() != flags.GetString("tls-key").empty()) {
+    std::cerr << "serve: give --tls-cert and --tls-key together\n";
+    return 2;
+  }
+  if (!flags.GetString("tls-cert").empty()) {
+    StatusOr<std::string> certificate = ReadTextFile(flags.GetString("tls-cert"));
+    StatusOr<std::string> key = ReadTextFile(flags.GetString("tls-key"));
+    if (!certificate.ok() || !key.ok()) {
+      std::cerr << "serve: " << (certificate.ok() ? key.status() : certificate.status()).message() << "\n";
+      return 1;
+    }
+    http.tls_certificate_pem = *certificate;
+    http.tls_private_key_pem = *key;
+  }
+  server::AccessPolicy access;
+  access.commander_token = flags.GetString("commander-token");
+  if (access.commander_token.empty()) {
+    if (const char* env = std::getenv("RICHMAP_COMMANDER_TOKEN")) access.commander_token = env;
+  }
   SlamOptions slam_options;
   slam_options.particles = static_cast<int>(flags.GetInt("particles"));
   slam_options.use_odometry = !flags.GetBool("no-odometry");
@@ -221,12 +246,16 @@ int RunServe(const std::vector<std::string>& args) {
     return j;
   };
   live.status_json = [&] { return full_status().dump(); };
-  live.command = [&](const std::string& text) -> std::string {
+  live.role_of = [&access](const server::HttpRequest& request) { return access.RoleOf(request); };
+  live.command = [&](const std::string& text, server::Role role) -> std::string {
     nlohmann::json c = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (!c.is_object() || !c.contains("type") || !c["type"].is_string()) {
       return R"({"type":"error","message":"a command is a JSON object with a \"type\""})";
     }
     if (c["type"] == "teleop") {
+      if (!server::AccessPolicy::Permits(role, server::Role::kCommander)) {
+        return R"({"type":"error","message":"teleop needs the commander role: open the console with ?token=..."})";
+      }
       if (simulator_source == nullptr) return R"({"type":"error","message":"teleop needs the simulator"})";
       const double linear = c.value("linear", 0.0), angular = c.value("angular", 0.0);
       if (!std::isfinite(linear) || !std::isfinite(angular)) return R"({"type":"error","message":"teleop: bad numbers"})";
@@ -236,7 +265,8 @@ int RunServe(const std::vector<std::string>& args) {
     return R"({"type":"error","message":"unknown command"})";
   };
 
-  server::ApiRouter router(server::StaticFiles(flags.GetString("webui")), full_status, [&mapper] { return mapper.Latest(); });
+  server::ApiRouter router(server::StaticFiles(flags.GetString("webui")), full_status, [&mapper] { return mapper.Latest(); },
+                           access);
   server::HttpServer server(http, [&router](const server::HttpRequest& r) { return router.Handle(r); }, live);
 
   // Block the stop signals in every thread started from here on; the main thread waits
@@ -285,8 +315,9 @@ int RunServe(const std::vector<std::string>& args) {
     return 1;
   }
   const std::string shown_host = http.address == "0.0.0.0" ? "localhost" : http.address;
-  std::cout << "richmap: serving " << source_description << " at http://" << shown_host << ":" << server.port()
-            << "/  (Ctrl-C to stop)" << std::endl;
+  std::cout << "richmap: serving " << source_description << " at http://" << shown_host << ":" << server.port() << "/";
+  if (!http.tls_certificate_pem.empty()) std::cout << " and https://" << shown_host << ":" << server.port() << "/";
+  std::cout << "  (Ctrl-C to stop)" << std::endl;
 
   int signal_number = 0;
   sigwait(&stop_signals, &signal_number);

@@ -17,7 +17,7 @@ packages=(
 )
 # The console's browser tests: Debian's Chromium driven by playwright-core from npm.
 if [ "${RICHMAP_BROWSER_TESTS:-1}" = "1" ]; then
-  packages+=(chromium nodejs npm)
+  packages+=(chromium nodejs npm openssl)  # openssl: the browser test makes a throwaway TLS certificate
 fi
 
 missing=()

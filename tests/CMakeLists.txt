@@ -59,7 +59,8 @@ richmap_test(server_tests
     server/http_server_test.cpp
     server/tile_protocol_test.cpp
     server/protocol_doc_test.cpp
-  LIBS richmap_server)
+    server/tls_test.cpp
+  LIBS richmap_server OpenSSL::SSL OpenSSL::Crypto)
 
 richmap_test(cli_tests
   SOURCES cli/flags_test.cpp

@@ -17,28 +17,32 @@
 
 namespace richmap::server {
 
-enum class Role { kViewer, kCommander };
-
 class ApiRouter {
  public:
   using JsonProvider = std::function<nlohmann::json()>;
 
   using SnapshotProvider = std::function<SnapshotPtr()>;
 
-  ApiRouter(StaticFiles static_files, JsonProvider status, SnapshotProvider snapshot = nullptr)
-      : static_files_(std::move(static_files)), status_(std::move(status)), snapshot_(std::move(snapshot)) {}
+  ApiRouter(StaticFiles static_files, JsonProvider status, SnapshotProvider snapshot = nullptr,
+            AccessPolicy access = {})
+      : static_files_(std::move(static_files)),
+        status_(std::move(status)),
+        snapshot_(std::move(snapshot)),
+        access_(std::move(access)) {}
 
   HttpResponse Handle(const HttpRequest& request) const;
 
  private:
-  // No authentication yet: every client may do everything. The security work replaces this
-  // one function; every handler already states the role it needs.
-  bool Authorize(const HttpRequest& request, Role needed) const { return true; }
+  // Every handler states the role it needs; the policy decides the request's.
+  bool Authorize(const HttpRequest& request, Role needed) const {
+    return AccessPolicy::Permits(access_.RoleOf(request), needed);
+  }
   HttpResponse MapRequest(const std::string& path, const MapSnapshot& snapshot) const;
 
   StaticFiles static_files_;
   JsonProvider status_;
   SnapshotProvider snapshot_;
+  AccessPolicy access_;
 };
 
 // Object instances as /api/v1/objects, the status message and `richmap map` write them.

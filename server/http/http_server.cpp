@@ -9,7 +9,9 @@
 #include <thread>
 
 #include <boost/asio.hpp>
+#include <boost/asio/ssl.hpp>
 #include <boost/beast.hpp>
+#include <boost/beast/ssl.hpp>
 
 namespace richmap::server {
 namespace {
@@ -20,74 +22,107 @@ namespace http = beast::http;
 namespace websocket = beast::websocket;
 using tcp = asio::ip::tcp;
 
-class WebSocketSession;
-class MjpegSession;
+// The sessions are written once over a stream type: plain TCP or TLS over TCP.
+using PlainStream = beast::tcp_stream;
+using TlsStream = beast::ssl_stream<beast::tcp_stream>;
+
+// What the broadcaster needs of a WebSocket viewer, whatever its stream.
+class Viewer {
+ public:
+  virtual ~Viewer() = default;
+  virtual ViewerQueue& queue() = 0;
+  virtual void Kick() = 0;
+};
+
+// What the video publisher needs of an MJPEG-over-HTTP viewer.
+class FeedViewer {
+ public:
+  virtual ~FeedViewer() = default;
+  virtual int feed() const = 0;
+  virtual void Offer(Message frame) = 0;
+};
 
 // State shared by all sessions; touched only on the io thread (except the atomics).
 struct Hub {
   HttpServerOptions options;
   HttpHandler handler;
   LiveSources live;
+  std::optional<asio::ssl::context> tls;  // set when a certificate was given
   std::atomic<int> connections{0};
   TileTable tiles;
   std::uint64_t snapshot_version = 0;
-  std::set<std::shared_ptr<WebSocketSession>> viewers;
-  std::set<std::shared_ptr<MjpegSession>> mjpeg_viewers;
+  std::set<std::shared_ptr<Viewer>> viewers;
+  std::set<std::shared_ptr<FeedViewer>> mjpeg_viewers;
   Message latest_frame[ViewerQueue::kFeeds];  // for viewers that join between frames
   mutable std::mutex counters_mutex;  // Counters() is read from other threads
   ServerCounters counters;
 };
 
-class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
+// Counts a connection for as long as it lives, whatever session holds it.
+class ConnectionSlot {
  public:
-  WebSocketSession(tcp::socket socket, std::shared_ptr<Hub> hub) : ws_(std::move(socket)), hub_(std::move(hub)) {
-    ++hub_->connections;
-  }
-  ~WebSocketSession() { --hub_->connections; }
+  explicit ConnectionSlot(std::shared_ptr<Hub> hub) : hub_(std::move(hub)) { ++hub_->connections; }
+  ~ConnectionSlot() { --hub_->connections; }
+  ConnectionSlot(const ConnectionSlot&) = delete;
+  ConnectionSlot& operator=(const ConnectionSlot&) = delete;
+  Hub& hub() const { return *hub_; }
+  const std::shared_ptr<Hub>& shared() const { return hub_; }
 
-  void Accept(http::request<http::string_body> request) {
+ private:
+  std::shared_ptr<Hub> hub_;
+};
+
+template <typename Stream>
+class WebSocketSession : public Viewer, public std::enable_shared_from_this<WebSocketSession<Stream>> {
+ public:
+  WebSocketSession(Stream stream, std::shared_ptr<Hub> hub) : ws_(std::move(stream)), slot_(std::move(hub)) {}
+
+  void Accept(http::request<http::string_body> request, Role role) {
+    role_ = role;
     beast::get_lowest_layer(ws_).expires_never();
     websocket::stream_base::timeout timeout = websocket::stream_base::timeout::suggested(beast::role_type::server);
-    timeout.idle_timeout = std::chrono::seconds(hub_->options.websocket_idle_timeout_seconds);
+    timeout.idle_timeout = std::chrono::seconds(hub().options.websocket_idle_timeout_seconds);
     timeout.keep_alive_pings = true;
     ws_.set_option(timeout);
-    ws_.read_message_max(hub_->options.max_websocket_message_bytes);
-    ws_.async_accept(request, [self = shared_from_this()](beast::error_code ec) {
+    ws_.read_message_max(hub().options.max_websocket_message_bytes);
+    ws_.async_accept(request, [self = this->shared_from_this()](beast::error_code ec) {
       if (ec) return;
-      self->hub_->viewers.insert(self);
+      Hub& hub = self->hub();
+      hub.viewers.insert(self);
       {
-        std::lock_guard<std::mutex> lock(self->hub_->counters_mutex);
-        self->hub_->counters.viewers = static_cast<int>(self->hub_->viewers.size());
+        std::lock_guard<std::mutex> lock(hub.counters_mutex);
+        hub.counters.viewers = static_cast<int>(hub.viewers.size());
       }
-      self->queue_.Resync(self->hub_->tiles.Keys());  // a new viewer gets every tile once
+      self->queue_.Resync(hub.tiles.Keys());  // a new viewer gets every tile once
       for (int feed = 0; feed < ViewerQueue::kFeeds; ++feed) {
-        if (self->hub_->latest_frame[feed]) self->queue_.SetVideo(feed, self->hub_->latest_frame[feed]);
+        if (hub.latest_frame[feed]) self->queue_.SetVideo(feed, hub.latest_frame[feed]);
       }
-      if (self->hub_->live.status_json) self->queue_.PushControl(MakeText(self->hub_->live.status_json()));
+      if (hub.live.status_json) self->queue_.PushControl(MakeText(hub.live.status_json()));
       self->Kick();
       self->Read();
     });
   }
 
-  ViewerQueue& queue() { return queue_; }
+  ViewerQueue& queue() override { return queue_; }
 
   // Starts the next write unless one is in flight: one write at a time per viewer.
-  void Kick() {
+  void Kick() override {
     if (writing_ || closed_) return;
-    std::optional<Outgoing> next = queue_.Next(hub_->tiles);
+    std::optional<Outgoing> next = queue_.Next(hub().tiles);
     if (!next) return;
     writing_ = true;
     current_ = std::move(*next);
     ws_.binary(current_.binary);
-    ws_.async_write(asio::buffer(*current_.bytes), [self = shared_from_this()](beast::error_code ec, std::size_t n) {
+    ws_.async_write(asio::buffer(*current_.bytes), [self = this->shared_from_this()](beast::error_code ec, std::size_t n) {
       self->writing_ = false;
       self->queue_.Written(n);
       {
-        std::lock_guard<std::mutex> lock(self->hub_->counters_mutex);
-        ++self->hub_->counters.messages_sent;
-        self->hub_->counters.bytes_sent += n;
+        std::lock_guard<std::mutex> lock(self->hub().counters_mutex);
+        ServerCounters& c = self->hub().counters;
+        ++c.messages_sent;
+        c.bytes_sent += n;
         if (self->current_.binary && !self->current_.bytes->empty() && (*self->current_.bytes)[0] == kTileMessageType) {
-          self->hub_->counters.tile_bytes_sent += n;
+          c.tile_bytes_sent += n;
         }
       }
       self->current_ = {};
@@ -96,22 +131,21 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
     });
   }
 
+ private:
+  Hub& hub() const { return slot_.hub(); }
+
   void Drop() {
     if (closed_) return;
     closed_ = true;
-    {
-      std::lock_guard<std::mutex> lock(hub_->counters_mutex);
-      hub_->counters.resyncs += queue_.resyncs();
-      hub_->counters.dropped += queue_.dropped();
-    }
-    hub_->viewers.erase(shared_from_this());
-    std::lock_guard<std::mutex> lock(hub_->counters_mutex);
-    hub_->counters.viewers = static_cast<int>(hub_->viewers.size());
+    std::lock_guard<std::mutex> lock(hub().counters_mutex);
+    hub().counters.resyncs += queue_.resyncs();
+    hub().counters.dropped += queue_.dropped();
+    hub().viewers.erase(this->shared_from_this());
+    hub().counters.viewers = static_cast<int>(hub().viewers.size());
   }
 
- private:
   void Read() {
-    ws_.async_read(buffer_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+    ws_.async_read(buffer_, [self = this->shared_from_this()](beast::error_code ec, std::size_t) {
       if (ec) return self->Drop();  // closed, timed out, or a message over the limit
       const std::string text = beast::buffers_to_string(self->buffer_.data());
       self->buffer_.consume(self->buffer_.size());
@@ -124,50 +158,49 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
     if (!ws_.got_text()) {
       queue_.PushControl(MakeText(R"({"type":"error","message":"binary messages are not accepted"})"));
     } else if (text.find("\"resync\"") != std::string::npos && text.find("\"type\"") != std::string::npos) {
-      queue_.Resync(hub_->tiles.Keys());
-    } else if (hub_->live.command) {
-      const std::string error = hub_->live.command(text);
+      queue_.Resync(hub().tiles.Keys());
+    } else if (hub().live.command) {
+      const std::string error = hub().live.command(text, role_);
       if (!error.empty()) queue_.PushControl(MakeText(error));
     }
     Kick();
   }
 
-  websocket::stream<beast::tcp_stream> ws_;
+  websocket::stream<Stream> ws_;
+  ConnectionSlot slot_;
   beast::flat_buffer buffer_;
-  std::shared_ptr<Hub> hub_;
   ViewerQueue queue_;
   Outgoing current_;
+  Role role_ = Role::kViewer;
   bool writing_ = false;
   bool closed_ = false;
 };
 
-// Multipart MJPEG over plain HTTP for clients that are not the console (an <img> tag, VLC):
-// the same JPEG bytes as the WebSocket feed, latest frame only, one write in flight.
-class MjpegSession : public std::enable_shared_from_this<MjpegSession> {
+// Multipart MJPEG over HTTP for clients that are not the console (an <img> tag, VLC): the
+// same JPEG bytes as the WebSocket feed, latest frame only, one write in flight.
+template <typename Stream>
+class MjpegSession : public FeedViewer, public std::enable_shared_from_this<MjpegSession<Stream>> {
  public:
-  MjpegSession(beast::tcp_stream stream, std::shared_ptr<Hub> hub, int feed)
-      : stream_(std::move(stream)), hub_(std::move(hub)), feed_(feed) {
-    ++hub_->connections;
-  }
-  ~MjpegSession() { --hub_->connections; }
-  int feed() const { return feed_; }
+  MjpegSession(Stream stream, std::shared_ptr<Hub> hub, int feed)
+      : stream_(std::move(stream)), slot_(std::move(hub)), feed_(feed) {}
+  int feed() const override { return feed_; }
 
   void Start() {
     header_ = std::make_shared<std::string>(
         "HTTP/1.1 200 OK\r\nServer: richmap\r\nCache-Control: no-store\r\nConnection: close\r\n"
         "Content-Type: multipart/x-mixed-replace; boundary=richmapframe\r\n\r\n");
-    hub_->mjpeg_viewers.insert(shared_from_this());
+    hub().mjpeg_viewers.insert(this->shared_from_this());
     writing_ = true;
-    stream_.expires_after(std::chrono::seconds(hub_->options.websocket_idle_timeout_seconds));
-    asio::async_write(stream_, asio::buffer(*header_), [self = shared_from_this()](beast::error_code ec, std::size_t) {
+    beast::get_lowest_layer(stream_).expires_after(std::chrono::seconds(hub().options.websocket_idle_timeout_seconds));
+    asio::async_write(stream_, asio::buffer(*header_), [self = this->shared_from_this()](beast::error_code ec, std::size_t) {
       self->writing_ = false;
       if (ec) return self->Drop();
-      self->Offer(self->hub_->latest_frame[self->feed_]);
+      self->Offer(self->hub().latest_frame[self->feed_]);
     });
   }
 
   // `frame` is a framed video message; its JPEG follows the header.
-  void Offer(Message frame) {
+  void Offer(Message frame) override {
     if (frame) pending_ = std::move(frame);
     if (writing_ || closed_ || !pending_) return;
     current_ = std::move(pending_);
@@ -179,8 +212,8 @@ class MjpegSession : public std::enable_shared_from_this<MjpegSession> {
                                                        asio::buffer("\r\n", 2)};
     writing_ = true;
     // A client that stops reading is dropped at the timeout instead of holding a frame forever.
-    stream_.expires_after(std::chrono::seconds(hub_->options.websocket_idle_timeout_seconds));
-    asio::async_write(stream_, buffers, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+    beast::get_lowest_layer(stream_).expires_after(std::chrono::seconds(hub().options.websocket_idle_timeout_seconds));
+    asio::async_write(stream_, buffers, [self = this->shared_from_this()](beast::error_code ec, std::size_t) {
       self->writing_ = false;
       self->current_.reset();
       if (ec) return self->Drop();
@@ -188,16 +221,17 @@ class MjpegSession : public std::enable_shared_from_this<MjpegSession> {
     });
   }
 
+ private:
+  Hub& hub() const { return slot_.hub(); }
   void Drop() {
     if (closed_) return;
     closed_ = true;
-    hub_->mjpeg_viewers.erase(shared_from_this());
+    hub().mjpeg_viewers.erase(this->shared_from_this());
   }
 
- private:
   static constexpr std::size_t kVideoHeaderBytes = 24;  // server/video/video_frame.h
-  beast::tcp_stream stream_;
-  std::shared_ptr<Hub> hub_;
+  Stream stream_;
+  ConnectionSlot slot_;
   int feed_;
   std::shared_ptr<std::string> header_;
   std::string part_header_;
@@ -206,23 +240,38 @@ class MjpegSession : public std::enable_shared_from_this<MjpegSession> {
   bool closed_ = false;
 };
 
-class HttpSession : public std::enable_shared_from_this<HttpSession> {
+template <typename Stream>
+class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
  public:
-  HttpSession(tcp::socket socket, std::shared_ptr<Hub> hub) : stream_(std::move(socket)), hub_(std::move(hub)) {
-    ++hub_->connections;
-  }
-  ~HttpSession() { --hub_->connections; }
+  HttpSession(Stream stream, beast::flat_buffer buffer, std::shared_ptr<Hub> hub)
+      : stream_(std::move(stream)), buffer_(std::move(buffer)), slot_(std::move(hub)) {}
 
-  void Run() { Read(); }
+  void Run() {
+    if constexpr (std::is_same_v<Stream, TlsStream>) {
+      // The bytes the detector read are the start of the TLS handshake.
+      beast::get_lowest_layer(stream_).expires_after(std::chrono::seconds(hub().options.request_timeout_seconds));
+      stream_.async_handshake(asio::ssl::stream_base::server, buffer_.data(),
+                              // (a default for `used`: Boost 1.81 checks this handler against the unbuffered signature)
+                              [self = this->shared_from_this()](beast::error_code ec, std::size_t used = 0) {
+                                if (ec) return;  // not TLS after all, or a bad client: drop it
+                                self->buffer_.consume(used);
+                                self->Read();
+                              });
+    } else {
+      Read();
+    }
+  }
 
  private:
+  Hub& hub() const { return slot_.hub(); }
+
   void Read() {
     parser_.emplace();
-    parser_->body_limit(hub_->options.max_body_bytes);
-    parser_->header_limit(static_cast<std::uint32_t>(hub_->options.max_header_bytes));
-    stream_.expires_after(std::chrono::seconds(hub_->options.request_timeout_seconds));
+    parser_->body_limit(hub().options.max_body_bytes);
+    parser_->header_limit(static_cast<std::uint32_t>(hub().options.max_header_bytes));
+    beast::get_lowest_layer(stream_).expires_after(std::chrono::seconds(hub().options.request_timeout_seconds));
     http::async_read(stream_, buffer_, *parser_,
-                     [self = shared_from_this()](beast::error_code ec, std::size_t) { self->OnRead(ec); });
+                     [self = this->shared_from_this()](beast::error_code ec, std::size_t) { self->OnRead(ec); });
   }
 
   void OnRead(beast::error_code ec) {
@@ -231,22 +280,24 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return Reply(Convert(JsonError(413, "request too large"), 11, false));
     }
     if (ec) return Close();  // timeout, reset, garbage: drop the peer
-    if (websocket::is_upgrade(parser_->get())) {
-      if (parser_->get().target() != "/ws") return Reply(Convert(JsonError(404, "WebSocket only at /ws"), 11, false));
-      std::make_shared<WebSocketSession>(stream_.release_socket(), hub_)->Accept(parser_->release());
+    const auto& req = parser_->get();
+    HttpRequest request{std::string(req.method_string()), std::string(req.target()), req.body()};
+    for (const auto& field : req) request.headers.emplace_back(std::string(field.name_string()), std::string(field.value()));
+    const Role role = hub().live.role_of ? hub().live.role_of(request) : Role::kCommander;
+    if (websocket::is_upgrade(req)) {
+      if (req.target() != "/ws") return Reply(Convert(JsonError(404, "WebSocket only at /ws"), 11, false));
+      std::make_shared<WebSocketSession<Stream>>(std::move(stream_), slot_.shared())->Accept(parser_->release(), role);
       return;
     }
-    const auto& req = parser_->get();
     if (req.method() == http::verb::get &&
         (req.target() == "/api/v1/feeds/front.mjpg" || req.target() == "/api/v1/feeds/thermal.mjpg")) {
       const int feed = req.target() == "/api/v1/feeds/front.mjpg" ? 0 : 1;
-      std::make_shared<MjpegSession>(std::move(stream_), hub_, feed)->Start();
+      std::make_shared<MjpegSession<Stream>>(std::move(stream_), slot_.shared(), feed)->Start();
       return;
     }
-    HttpRequest request{std::string(req.method_string()), std::string(req.target()), req.body()};
     HttpResponse response;
     try {
-      response = hub_->handler(request);
+      response = hub().handler(request);
     } catch (const std::exception& e) {
       response = JsonError(500, std::string("internal error: ") + e.what());
     }
@@ -266,22 +317,56 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
 
   void Reply(http::response<http::string_body> res) {
     response_ = std::make_shared<http::response<http::string_body>>(std::move(res));
-    stream_.expires_after(std::chrono::seconds(hub_->options.request_timeout_seconds));
-    http::async_write(stream_, *response_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
+    beast::get_lowest_layer(stream_).expires_after(std::chrono::seconds(hub().options.request_timeout_seconds));
+    http::async_write(stream_, *response_, [self = this->shared_from_this()](beast::error_code ec, std::size_t) {
       if (ec || !self->response_->keep_alive()) return self->Close();
       self->Read();
     });
   }
 
   void Close() {
-    beast::error_code ignored;
-    stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+    if constexpr (std::is_same_v<Stream, TlsStream>) {
+      beast::get_lowest_layer(stream_).expires_after(std::chrono::seconds(hub().options.request_timeout_seconds));
+      stream_.async_shutdown([self = this->shared_from_this()](beast::error_code) {});
+    } else {
+      beast::error_code ignored;
+      stream_.socket().shutdown(tcp::socket::shutdown_send, ignored);
+    }
   }
 
-  beast::tcp_stream stream_;
-  beast::flat_buffer buffer_{8192};
+  Stream stream_;
+  beast::flat_buffer buffer_;
+  ConnectionSlot slot_;
   std::optional<http::request_parser<http::string_body>> parser_;
   std::shared_ptr<http::response<http::string_body>> response_;
+};
+
+// Plain HTTP and TLS on one port: the first bytes tell a TLS ClientHello from a request line.
+class DetectSession : public std::enable_shared_from_this<DetectSession> {
+ public:
+  DetectSession(tcp::socket socket, std::shared_ptr<Hub> hub) : stream_(std::move(socket)), hub_(std::move(hub)) {
+    ++hub_->connections;  // held until a session takes the stream
+  }
+  ~DetectSession() { --hub_->connections; }
+
+  void Run() {
+    stream_.expires_after(std::chrono::seconds(hub_->options.request_timeout_seconds));
+    beast::async_detect_ssl(stream_, buffer_, [self = shared_from_this()](beast::error_code ec, bool tls) {
+      if (ec) return;  // closed or timed out before saying anything
+      if (tls) {
+        if (!self->hub_->tls) return;  // no certificate configured: a TLS client is dropped
+        std::make_shared<HttpSession<TlsStream>>(TlsStream(std::move(self->stream_), *self->hub_->tls),
+                                                 std::move(self->buffer_), self->hub_)
+            ->Run();
+      } else {
+        std::make_shared<HttpSession<PlainStream>>(std::move(self->stream_), std::move(self->buffer_), self->hub_)->Run();
+      }
+    });
+  }
+
+ private:
+  beast::tcp_stream stream_;
+  beast::flat_buffer buffer_{8192};
   std::shared_ptr<Hub> hub_;
 };
 
@@ -297,6 +382,19 @@ class HttpServer::Impl : public std::enable_shared_from_this<HttpServer::Impl> {
   }
 
   Status Start() {
+    if (!hub_->options.tls_certificate_pem.empty()) {
+      try {
+        hub_->tls.emplace(asio::ssl::context::tls_server);
+        hub_->tls->set_options(asio::ssl::context::default_workarounds | asio::ssl::context::no_sslv2 |
+                               asio::ssl::context::no_sslv3 | asio::ssl::context::no_tlsv1 |
+                               asio::ssl::context::no_tlsv1_1);
+        hub_->tls->use_certificate_chain(asio::buffer(hub_->options.tls_certificate_pem));
+        hub_->tls->use_private_key(asio::buffer(hub_->options.tls_private_key_pem), asio::ssl::context::pem);
+      } catch (const boost::system::system_error& e) {
+        hub_->tls.reset();
+        return Status::Error(std::string("server: TLS certificate or key unusable: ") + e.what());
+      }
+    }
     beast::error_code ec;
     const auto address = asio::ip::make_address(hub_->options.address, ec);
     if (ec) return Status::Error("server: bad listen address '" + hub_->options.address + "'");
@@ -356,7 +454,7 @@ class HttpServer::Impl : public std::enable_shared_from_this<HttpServer::Impl> {
           beast::error_code ignored;
           socket.close(ignored);  // over the limit: refuse rather than grow without bound
         } else {
-          std::make_shared<HttpSession>(std::move(socket), hub_)->Run();
+          std::make_shared<DetectSession>(std::move(socket), hub_)->Run();
         }
       }
       Accept();

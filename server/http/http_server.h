@@ -27,6 +27,10 @@ struct HttpServerOptions {
   double tile_rate_hz = 5.0;  // map tile updates are coalesced to this rate
   double pose_rate_hz = 10.0;
   double status_rate_hz = 1.0;
+  // TLS on the same port as plain HTTP (the first bytes of a connection tell them apart):
+  // PEM text of the certificate chain and its private key; empty = plain HTTP only.
+  std::string tls_certificate_pem;
+  std::string tls_private_key_pem;
   Status Validate() const;
 };
 
@@ -35,8 +39,11 @@ struct LiveSources {
   std::function<SnapshotPtr()> snapshot;          // latest map snapshot (may be null)
   std::function<std::string()> pose_json;         // {"type":"pose",...}
   std::function<std::string()> status_json;       // {"type":"status",...}
-  // A text command from a viewer ({"type":"teleop",...}); returns an error text or "".
-  std::function<std::string(const std::string&)> command;
+  // A text command from a viewer ({"type":"teleop",...}) with the role of the connection
+  // that sent it; returns an error text or "".
+  std::function<std::string(const std::string&, Role)> command;
+  // The role of a request (the WebSocket upgrade's decides the connection's); null: commander.
+  std::function<Role(const HttpRequest&)> role_of;
 };
 
 struct ServerCounters {

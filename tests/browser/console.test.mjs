@@ -4,7 +4,10 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { mkdirSync, mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { chromium } from 'playwright-core';
 
 const binary = process.env.RICHMAP_BIN || '../../build/richmap';
@@ -12,9 +15,9 @@ const artifacts = process.env.RICHMAP_ARTIFACTS || 'artifacts';
 mkdirSync(artifacts, { recursive: true });
 
 // Starts the server (on `port`, 0 = any) and resolves with the port it printed.
-function startServer(port) {
+function startServer(port, extra = []) {
   const child = spawn(binary, ['serve', '--sim', 'warehouse', '--host', '127.0.0.1', '--port', String(port),
-    '--speed', '2'], { stdio: ['ignore', 'pipe', 'inherit'] });
+    '--speed', '2', ...extra], { stdio: ['ignore', 'pipe', 'inherit'] });
   return new Promise((resolve, reject) => {
     let out = '';
     child.stdout.on('data', (d) => {
@@ -123,4 +126,26 @@ test('after the server restarts the page reconnects and shows the map again', as
   // The new server's map starts over: its resync clears the old tiles and sends its own.
   await page.waitForFunction(() => window.richmap.tiles.tiles.size >= 4, null, { timeout: 60000 });
   await page.screenshot({ path: `${artifacts}/06-reconnected.png` });
+});
+
+test('over https the page loads, its WebSocket is wss, and tiles appear', async () => {
+  // A throwaway self-signed certificate, made for this run only.
+  const dir = mkdtempSync(join(tmpdir(), 'richmap-tls-'));
+  execFileSync('openssl', ['req', '-x509', '-newkey', 'rsa:2048', '-nodes', '-sha256', '-days', '1', '-subj', '/CN=127.0.0.1',
+    '-keyout', join(dir, 'key.pem'), '-out', join(dir, 'cert.pem')], { stdio: 'ignore' });
+  const tls = await startServer(0, ['--tls-cert', join(dir, 'cert.pem'), '--tls-key', join(dir, 'key.pem')]);
+  try {
+    const context = await browser.newContext({ viewport: { width: 768, height: 1024 }, hasTouch: true, isMobile: true,
+      ignoreHTTPSErrors: true });
+    const secure = await context.newPage();
+    await secure.goto(`https://127.0.0.1:${tls.port}/`);
+    await secure.waitForFunction(() => document.getElementById('banner').classList.contains('online'));
+    const url = await secure.evaluate(() => window.richmap.connection.socket.url);
+    assert.match(url, /^wss:\/\/127\.0\.0\.1:\d+\/ws/);
+    await secure.waitForFunction(() => window.richmap.tiles.tiles.size >= 4);
+    await secure.screenshot({ path: `${artifacts}/07-https-portrait.png` });
+    await context.close();
+  } finally {
+    await stopServer(tls.child);
+  }
 });

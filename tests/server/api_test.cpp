@@ -85,3 +85,29 @@ TEST_CASE("The map endpoints export the snapshot to scale, and refuse before the
 
 }  // namespace
 }  // namespace richmap::server
+
+namespace richmap::server {
+namespace {
+
+TEST_CASE("With a commander token, exporting plans needs it; reading does not", "[server]") {
+  testing::TempDir dir;
+  auto snapshot = std::make_shared<MapSnapshot>();
+  LaserScan scan;
+  scan.angle_increment_radians = 0.01;
+  scan.max_range_meters = 30.0;
+  scan.range_meters.assign(100, 3.0f);
+  InsertScan(scan, Rigid2{}, {}, &snapshot->occupancy);
+  SnapshotPtr current = snapshot;
+  ApiRouter router(StaticFiles(dir.File("")), [] { return nlohmann::json::object(); }, [&] { return current; },
+                   AccessPolicy{"s3cret"});
+  CHECK(router.Handle({"GET", "/api/v1/map/occupancy.png", ""}).status == 403);
+  CHECK(router.Handle({"GET", "/api/v1/map/occupancy.png?token=s3cret", ""}).status == 200);
+  HttpRequest bearer{"GET", "/api/v1/map/occupancy.pgm", ""};
+  bearer.headers = {{"Authorization", "Bearer s3cret"}};
+  CHECK(router.Handle(bearer).status == 200);
+  CHECK(router.Handle({"GET", "/api/v1/status", ""}).status == 200);
+  CHECK(router.Handle({"GET", "/api/v1/objects", ""}).status == 200);
+}
+
+}  // namespace
+}  // namespace richmap::server

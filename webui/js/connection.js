@@ -13,7 +13,9 @@ export class Connection {
   url() {
     // location.protocol decides ws:// or wss://, so the page works with and without TLS.
     const scheme = location.protocol === 'https:' ? 'wss:' : 'ws:';
-    return `${scheme}//${location.host}/ws`;
+    // A commander opens the console with ?token=...; the WebSocket carries it (PROTOCOL.md).
+    const token = new URLSearchParams(location.search).get('token');
+    return `${scheme}//${location.host}/ws` + (token ? `?token=${encodeURIComponent(token)}` : '');
   }
 
   start() {

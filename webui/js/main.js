@@ -12,7 +12,7 @@ const tiles = new TileStore();
 const view = new MapView(document.getElementById('map'), tiles, state);
 const feeds = new Feeds();
 tiles.onChange = () => view.invalidate();
-window.richmap = { state, tiles, view };  // read by the browser tests
+window.richmap = { state, tiles, view };  // read by the browser tests (connection added below)
 
 const connection = new Connection({
   onState: (s, retryMs) => showConnection(s, retryMs),
@@ -47,6 +47,7 @@ const connection = new Connection({
     else if (bytes[0] === 2) feeds.receive(bytes);
   },
 });
+window.richmap.connection = connection;
 connection.start();
 
 document.getElementById('follow').addEventListener('click', () => view.setFollow(!view.follow));
