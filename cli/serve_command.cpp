@@ -281,12 +281,38 @@ int RunServe(const std::vector<std::string>& args) {
     std::cerr << s.message() << "\n";
     return 1;
   }
+  // Overlays: the latest scan's beams as pixels of each camera, sent with its frames for the
+  // browser to draw (never burnt into the picture). Touched only on the source's thread.
+  std::optional<BeamProjector> thermal_overlay, visible_overlay;
+  if (mapper_options.thermal) {
+    thermal_overlay.emplace(CameraModel(mapper_options.thermal->intrinsics), mapper_options.thermal->camera_from_laser,
+                            BeamProjectorOptions{});
+  }
+  if (mapper_options.visible) {
+    visible_overlay.emplace(CameraModel(mapper_options.visible->intrinsics), mapper_options.visible->camera_from_laser,
+                            BeamProjectorOptions{});
+  }
+  std::optional<LaserScan> latest_scan;
+  auto overlay = [&](const std::optional<BeamProjector>& projector, const std::vector<Detection>& boxes,
+                     double stamp_seconds) -> std::string {
+    std::vector<ProjectedBeam> beams;
+    double laser_stamp = 0.0;
+    // A scan more than 0.1 s from the frame would draw the walls where they no longer are.
+    if (projector && latest_scan && std::abs(latest_scan->stamp_seconds - stamp_seconds) <= 0.1) {
+      beams = projector->Project(*latest_scan);
+      laser_stamp = latest_scan->stamp_seconds;
+    }
+    return server::OverlayJson(boxes, beams, laser_stamp);
+  };
   Status started = source->Start([&](SensorMessage message) {
     {
       std::lock_guard<std::mutex> lock(health_mutex);
       if (!health.Record(message).ok()) return;  // counted there; goes no further
     }
-    if (std::holds_alternative<LaserScan>(message) || std::holds_alternative<Odometry>(message)) {
+    if (const auto* scan = std::get_if<LaserScan>(&message)) {
+      latest_scan = *scan;
+      mapper.Push(std::move(message));
+    } else if (std::holds_alternative<Odometry>(message)) {
       mapper.Push(std::move(message));
     } else if (const auto* thermal = std::get_if<ThermalFrame>(&message)) {
       // Colourised once for every viewer, then handed to the mapper for fusion.
@@ -294,18 +320,21 @@ int RunServe(const std::vector<std::string>& args) {
       if (jpeg.ok()) {
         server.PublishVideo(1, std::make_shared<const std::vector<std::uint8_t>>(server::EncodeVideoMessage(
                                    server::Feed::kThermal, thermal->stamp_seconds, thermal->width, thermal->height,
-                                   thermal_min, thermal_max, *jpeg)));
+                                   thermal_min, thermal_max, *jpeg, overlay(thermal_overlay, {}, thermal->stamp_seconds))));
       }
       mapper.Push(std::move(message));
     } else if (const auto* frame = std::get_if<CameraFrame>(&message)) {
-      // The camera's own JPEG, framed once for every viewer.
-      server.PublishVideo(0, std::make_shared<const std::vector<std::uint8_t>>(server::EncodeVideoMessage(
-                                 server::Feed::kVisible, frame->stamp_seconds, frame->width, frame->height, 0, 0, *frame->jpeg)));
+      // The camera's own JPEG, framed once for every viewer (a replayed log may hold boxes only).
+      if (frame->jpeg) {
+        server.PublishVideo(0, std::make_shared<const std::vector<std::uint8_t>>(server::EncodeVideoMessage(
+                                   server::Feed::kVisible, frame->stamp_seconds, frame->width, frame->height, 0, 0,
+                                   *frame->jpeg, overlay(visible_overlay, frame->detections, frame->stamp_seconds))));
+      }
       if (frame->has_detections) {
         CameraFrame boxes_only = *frame;  // the mapper needs the boxes, not the pixels
         boxes_only.jpeg.reset();
         mapper.Push(std::move(boxes_only));
-      } else if (detect_on_frames) {
+      } else if (detect_on_frames && frame->jpeg) {
         mapper.Push(std::move(message));  // the detector runs on the pixels, on the mapper's thread
       }
     }

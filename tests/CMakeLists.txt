@@ -60,6 +60,7 @@ richmap_test(server_tests
     server/tile_protocol_test.cpp
     server/protocol_doc_test.cpp
     server/tls_test.cpp
+    server/video_frame_test.cpp
   LIBS richmap_server OpenSSL::SSL OpenSSL::Crypto)
 
 richmap_test(cli_tests

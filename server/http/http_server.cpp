@@ -13,6 +13,8 @@
 #include <boost/beast.hpp>
 #include <boost/beast/ssl.hpp>
 
+#include "server/video/video_frame.h"
+
 namespace richmap::server {
 namespace {
 
@@ -205,10 +207,12 @@ class MjpegSession : public FeedViewer, public std::enable_shared_from_this<Mjpe
     if (writing_ || closed_ || !pending_) return;
     current_ = std::move(pending_);
     pending_.reset();
-    const std::size_t jpeg_bytes = current_->size() - kVideoHeaderBytes;
+    const std::size_t jpeg_offset = VideoJpegOffset(*current_);
+    if (jpeg_offset == 0) return;  // not a video message: nothing to show
+    const std::size_t jpeg_bytes = current_->size() - jpeg_offset;
     part_header_ = "--richmapframe\r\nContent-Type: image/jpeg\r\nContent-Length: " + std::to_string(jpeg_bytes) + "\r\n\r\n";
     const std::array<asio::const_buffer, 3> buffers = {asio::buffer(part_header_),
-                                                       asio::buffer(current_->data() + kVideoHeaderBytes, jpeg_bytes),
+                                                       asio::buffer(current_->data() + jpeg_offset, jpeg_bytes),
                                                        asio::buffer("\r\n", 2)};
     writing_ = true;
     // A client that stops reading is dropped at the timeout instead of holding a frame forever.
@@ -229,7 +233,6 @@ class MjpegSession : public FeedViewer, public std::enable_shared_from_this<Mjpe
     hub().mjpeg_viewers.erase(this->shared_from_this());
   }
 
-  static constexpr std::size_t kVideoHeaderBytes = 24;  // server/video/video_frame.h
   Stream stream_;
   ConnectionSlot slot_;
   int feed_;
@@ -281,7 +284,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
     }
     if (ec) return Close();  // timeout, reset, garbage: drop the peer
     const auto& req = parser_->get();
-    HttpRequest request{std::string(req.method_string()), std::string(req.target()), req.body()};
+    HttpRequest request;
+    request.method = std::string(req.method_string());
+    request.target = std::string(req.target());
+    request.body = req.body();
     for (const auto& field : req) request.headers.emplace_back(std::string(field.name_string()), std::string(field.value()));
     const Role role = hub().live.role_of ? hub().live.role_of(request) : Role::kCommander;
     if (websocket::is_upgrade(req)) {

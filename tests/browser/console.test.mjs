@@ -91,6 +91,18 @@ test('both camera feeds show frames', async () => {
   assert.deepEqual(sizes, [1280, 320]);
 });
 
+test('camera overlays: laser points on both feeds, detection boxes on the front camera', async () => {
+  await page.waitForFunction(() => Number(document.getElementById('feed-thermal').dataset.laserPoints) > 10);
+  await page.waitForFunction(() => Number(document.getElementById('feed-visible').dataset.laserPoints) > 10);
+  // The tour starts facing an extinguisher and a cylinder down the hall.
+  await page.waitForFunction(() => Number(document.getElementById('feed-visible').dataset.boxes) >= 1, null,
+    { timeout: 60000 });
+  await page.click('#feed-visible');
+  await page.waitForFunction(() => document.getElementById('feed-visible').classList.contains('enlarged'));
+  await page.screenshot({ path: `${artifacts}/03b-front-camera-overlay.png` });
+  await page.click('#feed-visible');
+});
+
 test('a layer toggles off and on', async () => {
   await page.tap('#layers input[data-layer="occupancy"]');
   assert.equal(await page.evaluate(() => window.richmap.view.layers.occupancy), false);

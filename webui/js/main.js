@@ -55,6 +55,7 @@ document.getElementById('zoom-in').addEventListener('click', () => view.zoomBy(1
 document.getElementById('zoom-out').addEventListener('click', () => view.zoomBy(1 / 1.5));
 for (const box of document.querySelectorAll('#layers input')) {
   box.addEventListener('change', () => {
+    if (box.dataset.layer === 'overlays') return feeds.setOverlays(box.checked);
     view.layers[box.dataset.layer] = box.checked;
     view.invalidate();
   });

@@ -25,15 +25,29 @@ export function showStatus(status) {
   }));
 }
 
-// Video messages: a 24-byte header (server/protocol/PROTOCOL.md) and a JPEG. One frame is
-// decoded at a time per feed; a frame arriving meanwhile replaces the one waiting.
+// Video messages (server/protocol/PROTOCOL.md): a 24-byte header, the frame's overlay as JSON
+// (its length in bytes 2-3), then the JPEG. One frame is decoded at a time per feed; a frame
+// arriving meanwhile replaces the one waiting. The overlay is drawn over the picture it came
+// with, on a canvas: boxes and laser points are never burnt into the image.
+const CLASS_COLOURS = { gas_cylinder: '#ff3b30', fire_extinguisher: '#ff9500' };
+
 export class Feeds {
   constructor() {
     this.waiting = {};
+    this.showOverlays = true;
+    this.shown = {};  // id -> {overlay, width, height} of the frame on screen
     for (const id of ['feed-visible', 'feed-thermal']) {
       const figure = document.getElementById(id);
-      figure.addEventListener('click', () => figure.classList.toggle('enlarged'));
+      figure.addEventListener('click', () => {
+        figure.classList.toggle('enlarged');
+        this.drawOverlay(id);
+      });
     }
+  }
+
+  setOverlays(on) {
+    this.showOverlays = on;
+    for (const id of Object.keys(this.shown)) this.drawOverlay(id);
   }
 
   receive(message) {
@@ -41,7 +55,19 @@ export class Feeds {
     const thermal = message[1] === 1;
     const id = thermal ? 'feed-thermal' : 'feed-visible';
     const figure = document.getElementById(id);
-    this.waiting[id] = new Blob([message.subarray(24)], { type: 'image/jpeg' });
+    const overlayBytes = view.getUint16(2, true);
+    let overlay = null;
+    if (overlayBytes > 0) {
+      try {
+        overlay = JSON.parse(new TextDecoder().decode(message.subarray(24, 24 + overlayBytes)));
+      } catch (e) {
+        overlay = null;  // a bad overlay never costs the picture
+      }
+    }
+    this.waiting[id] = {
+      blob: new Blob([message.subarray(24 + overlayBytes)], { type: 'image/jpeg' }),
+      overlay, width: view.getUint16(12, true), height: view.getUint16(14, true),
+    };
     if (thermal) {
       figure.querySelector('.age').textContent = `${view.getFloat32(16, true)}–${view.getFloat32(20, true)} °C`;
     }
@@ -50,19 +76,54 @@ export class Feeds {
   }
 
   show(id, img) {
-    const blob = this.waiting[id];
-    if (!blob) return;
+    const frame = this.waiting[id];
+    if (!frame) return;
     this.waiting[id] = null;
     img.dataset.busy = '1';
-    const url = URL.createObjectURL(blob);
+    const url = URL.createObjectURL(frame.blob);
     img.onload = img.onerror = () => {
       // The size of the last frame shown; naturalWidth reads 0 while the next one loads.
       if (img.naturalWidth > 0) img.dataset.width = String(img.naturalWidth);
       URL.revokeObjectURL(url);
       img.dataset.busy = '0';
       img.dataset.frames = String(Number(img.dataset.frames || 0) + 1);
+      this.shown[id] = frame;
+      this.drawOverlay(id);
       this.show(id, img);
     };
     img.src = url;
+  }
+
+  drawOverlay(id) {
+    const figure = document.getElementById(id);
+    const img = figure.querySelector('img');
+    const canvas = figure.querySelector('canvas.overlay');
+    const frame = this.shown[id];
+    const w = canvas.clientWidth, h = canvas.clientHeight;
+    if (canvas.width !== w || canvas.height !== h) {
+      canvas.width = w;
+      canvas.height = h;
+    }
+    const g = canvas.getContext('2d');
+    g.clearRect(0, 0, w, h);
+    const overlay = frame && frame.overlay;
+    figure.dataset.laserPoints = String(overlay ? overlay.laser.length : 0);
+    figure.dataset.boxes = String(overlay ? overlay.boxes.length : 0);
+    if (!this.showOverlays || !overlay || !frame.width || !frame.height) return;
+    // The picture is scaled to fit (letterboxed when enlarged): map image pixels to the canvas.
+    const scale = Math.min(img.clientWidth / frame.width, img.clientHeight / frame.height);
+    const ox = (w - frame.width * scale) / 2, oy = (h - frame.height * scale) / 2;
+    g.fillStyle = '#39ff14';
+    for (const [u, v] of overlay.laser) g.fillRect(ox + u * scale - 1.5, oy + v * scale - 1.5, 3, 3);
+    g.lineWidth = 2;
+    g.font = '12px sans-serif';
+    for (const b of overlay.boxes) {
+      const colour = CLASS_COLOURS[b.class] || '#ffffff';
+      g.strokeStyle = colour;
+      g.strokeRect(ox + b.x * scale, oy + b.y * scale, b.w * scale, b.h * scale);
+      g.fillStyle = colour;
+      g.fillText(`${b.class === 'gas_cylinder' ? 'Gas cylinder' : 'Extinguisher'} ${Math.round(b.score * 100)}%`,
+        ox + b.x * scale, Math.max(12, oy + b.y * scale - 3));
+    }
   }
 }
