@@ -49,6 +49,7 @@ void LiveMapper::Publish() {
   snapshot->stamp_seconds = mapper_.latest_stamp_seconds();
   snapshot->occupancy = best.grid;                 // shares tiles; the mapper's next write clones them
   snapshot->temperature = mapper_.temperature();  // shares tiles, like the occupancy
+  snapshot->object_layer = mapper_.objects();
   snapshot->objects = mapper_.instances();
   snapshot->removed_objects.assign(mapper_.removed_instances().begin(), mapper_.removed_instances().end());
   snapshot->map_from_robot = mapper_.latest_pose();

@@ -20,6 +20,7 @@ struct MapSnapshot {
   double stamp_seconds = 0.0;
   OccupancyGrid occupancy{0.05};
   TemperatureGrid temperature{0.05};
+  ObjectGrid object_layer{0.05};  // per-cell object probability; `objects` are its instances
   std::vector<ObjectInstance> objects;
   std::vector<RemovedInstance> removed_objects;  // most recent last
   Rigid2 map_from_robot;

@@ -55,6 +55,13 @@ TileBytes RenderTemperatureTile(const TemperatureGrid& grid, int tile_x, int til
   });
 }
 
+TileBytes RenderObjectTile(const ObjectGrid& grid, int tile_x, int tile_y) {
+  return RenderWireTile(grid, tile_x, tile_y, [](const ObjectCell& c) {
+    const int object_class = std::min<int>(c.object_class, 2);
+    return static_cast<std::uint8_t>(81 * object_class + std::clamp(std::lround(80.0f * c.probability()), 0L, 80L));
+  });
+}
+
 float TemperatureFromByte(std::uint8_t value) { return value * 2.0f - 20.0f; }
 
 std::vector<std::uint8_t> EncodeTileMessage(Layer layer, int tile_x, int tile_y, std::uint32_t version,

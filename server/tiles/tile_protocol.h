@@ -42,6 +42,9 @@ TileBytes RenderOccupancyTile(const OccupancyGrid& grid, int tile_x, int tile_y)
 // -20..488 C, hotter clamps to 254), 255 = no temperature observed.
 TileBytes RenderTemperatureTile(const TemperatureGrid& grid, int tile_x, int tile_y);
 float TemperatureFromByte(std::uint8_t value);
+// Object cell bytes: 81 x class + round(80 x probability) — class 0 none (seen, no object),
+// 1 gas cylinder, 2 fire extinguisher; probability in 1/80 steps — and 255 = never observed.
+TileBytes RenderObjectTile(const ObjectGrid& grid, int tile_x, int tile_y);
 
 struct TileMessage {
   Layer layer = Layer::kOccupancy;

@@ -9,6 +9,8 @@ std::vector<TileKey> TileTable::Update(const MapSnapshot& snapshot) {
               [&](int x, int y) { return RenderOccupancyTile(snapshot.occupancy, x, y); }, &changed);
   UpdateLayer(snapshot.temperature, Layer::kTemperature, snapshot.stamp_seconds,
               [&](int x, int y) { return RenderTemperatureTile(snapshot.temperature, x, y); }, &changed);
+  UpdateLayer(snapshot.object_layer, Layer::kObjects, snapshot.stamp_seconds,
+              [&](int x, int y) { return RenderObjectTile(snapshot.object_layer, x, y); }, &changed);
   return changed;
 }
 

@@ -103,6 +103,11 @@ test('camera overlays: laser points on both feeds, detection boxes on the front 
   await page.click('#feed-visible');
 });
 
+test('the objects layer arrives as tiles beside the instances', async () => {
+  await page.waitForFunction(() => [...window.richmap.tiles.tiles.values()].some((t) => t.layer === 2), null,
+    { timeout: 60000 });
+});
+
 test('a layer toggles off and on', async () => {
   await page.tap('#layers input[data-layer="occupancy"]');
   assert.equal(await page.evaluate(() => window.richmap.view.layers.occupancy), false);

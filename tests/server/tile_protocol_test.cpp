@@ -153,3 +153,31 @@ TEST_CASE("Temperature tiles carry 2 C steps and name unobserved cells", "[serve
 
 }  // namespace
 }  // namespace richmap::server
+
+namespace richmap::server {
+namespace {
+
+TEST_CASE("Object tiles carry class and probability, and name unobserved cells", "[server][protocol]") {
+  ObjectGrid grid(0.05);
+  const ObjectLayerOptions options;
+  for (int i = 0; i < 4; ++i) ObserveObject(options, {3, 5}, 1, &grid);  // a gas cylinder, seen 4 times
+  ObserveObject(options, {4, 5}, 2, &grid);                               // an extinguisher, once...
+  ObserveObject(options, {4, 5}, 0, &grid);                               // ...and once empty
+  ObserveObject(options, {6, 5}, 0, &grid);                               // seen, nothing there
+  ObserveObject(options, {130, 2}, 1, &grid);                             // the next wire tile east
+  const TileBytes bytes = RenderObjectTile(grid, 0, 0);
+  CHECK(bytes[5 * kTileCells + 3] == 81 * 1 + 80);
+  CHECK(bytes[5 * kTileCells + 4] == 81 * 2 + 40);
+  CHECK(bytes[5 * kTileCells + 6] == 0);
+  CHECK(bytes[0] == kUnknownByte);
+  MapSnapshot snapshot;
+  snapshot.object_layer = grid;
+  TileTable table;
+  const auto changed = table.Update(snapshot);
+  REQUIRE(changed.size() == 2);
+  CHECK(changed[0].layer == Layer::kObjects);
+  CHECK(RenderObjectTile(grid, 1, 0)[2 * kTileCells + 2] == 81 + 80);
+}
+
+}  // namespace
+}  // namespace richmap::server

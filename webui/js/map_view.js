@@ -1,6 +1,6 @@
 // MapView: draws the map in metres on a canvas — tiles, path, robot — with one-finger pan,
 // two-finger pinch zoom, wheel zoom and tap-for-details. It reads state, never the socket.
-import { OCCUPANCY, TEMPERATURE, TILE_CELLS } from './tiles.js';
+import { OBJECTS, OCCUPANCY, TEMPERATURE, TILE_CELLS } from './tiles.js';
 
 export class MapView {
   constructor(canvas, tiles, state) {
@@ -99,7 +99,8 @@ export class MapView {
     g.fillStyle = '#7f8285';
     g.fillRect(0, 0, w, h);
     g.imageSmoothingEnabled = false;
-    for (const [layer, on] of [[OCCUPANCY, this.layers.occupancy], [TEMPERATURE, this.layers.temperature]]) {
+    for (const [layer, on] of [[OCCUPANCY, this.layers.occupancy], [TEMPERATURE, this.layers.temperature],
+      [OBJECTS, this.layers.objects]]) {
       if (!on) continue;
       const size = TILE_CELLS * this.tiles.resolution;
       for (const tile of this.tiles.tiles.values()) {

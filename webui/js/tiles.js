@@ -10,6 +10,7 @@ async function inflate(bytes) {
 
 export const OCCUPANCY = 0;
 export const TEMPERATURE = 1;
+export const OBJECTS = 2;
 
 function occupancyColour(value) {
   if (value === 255) return [127, 130, 133, 255];  // never seen
@@ -25,6 +26,19 @@ export function heatColour(celsius) {
   const stops = [[0, 0, 127], [0, 0, 255], [0, 255, 255], [255, 255, 0], [255, 0, 0], [127, 0, 0]];
   const f = t * (stops.length - 1), i = Math.min(stops.length - 2, Math.floor(f)), u = f - i;
   return stops[i].map((c, k) => Math.round(c + (stops[i + 1][k] - c) * u));
+}
+
+// Object bytes: 81 x class + 80 x probability (PROTOCOL.md); 255 = never observed.
+export function objectFromByte(value) {
+  if (value === 255) return null;
+  return { objectClass: Math.floor(value / 81), probability: (value % 81) / 80 };
+}
+
+function objectColour(value) {
+  const o = objectFromByte(value);
+  if (!o || o.objectClass === 0 || o.probability < 0.2) return [0, 0, 0, 0];  // only where an object may be
+  const alpha = Math.round(255 * Math.min(1, o.probability));
+  return o.objectClass === 1 ? [255, 59, 48, alpha] : [255, 149, 0, alpha];
 }
 
 function temperatureColour(value) {
@@ -84,7 +98,8 @@ export class TileStore {
       const canvasRow = TILE_CELLS - 1 - row;
       for (let col = 0; col < TILE_CELLS; col++) {
         const value = tile.bytes[row * TILE_CELLS + col];
-        const [r, g, b, a] = tile.layer === TEMPERATURE ? temperatureColour(value) : occupancyColour(value);
+        const [r, g, b, a] = tile.layer === TEMPERATURE ? temperatureColour(value)
+          : tile.layer === OBJECTS ? objectColour(value) : occupancyColour(value);
         const o = 4 * (canvasRow * TILE_CELLS + col);
         image.data[o] = r; image.data[o + 1] = g; image.data[o + 2] = b; image.data[o + 3] = a;
       }
