@@ -2,6 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -99,6 +100,7 @@ int RunSlam(const std::vector<std::string>& args) {
   ThreadPool pool(static_cast<int>(flags.GetInt("threads")));
   RbpfSlam slam(options, [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); });
   std::vector<PendingPose> pending;
+  std::vector<Rigid2> odometry_at_node;  // by node index (odometry mode)
   std::optional<Rigid2> odometry;
   std::size_t scans_total = 0;
   for (const auto& m : log->messages) scans_total += std::holds_alternative<LaserScan>(m);
@@ -129,6 +131,10 @@ int RunSlam(const std::vector<std::string>& args) {
       std::cerr << "slam: " << flags.GetString("log") << ": scan " << scans_seen << ": " << processed.status().message() << "\n";
       continue;
     }
+    if (*processed && options.use_odometry) {
+      odometry_at_node.resize(static_cast<std::size_t>(slam.last_processed_node_index()) + 1);
+      odometry_at_node.back() = slam.odometry_at_last_processed_node();
+    }
     // The scan's own estimate supersedes an odometry-propagated pose at the same stamp.
     if (!pending.empty() && pending.back().stamp_seconds == stamp) pending.pop_back();
     pending.push_back({stamp, slam.latest_node_index(), slam.latest_node_from_robot()});
@@ -142,6 +148,23 @@ int RunSlam(const std::vector<std::string>& args) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const std::vector<Rigid2> nodes = slam.BestTrajectory();
+  // A pose between two processed scans: odometry since the first, with the part of the
+  // odometry's error that the second scan's match revealed taken out in proportion to the
+  // distance travelled (offline, the next node is known). Without it the 3-5 % scale error
+  // of odometry shows in every pose between scans.
+  auto resolve = [&](const PendingPose& p) {
+    const std::size_t k = static_cast<std::size_t>(p.node_index);
+    if (k + 1 >= nodes.size() || k + 1 >= odometry_at_node.size()) return nodes[k] * p.node_from_robot;
+    const Rigid2 odometry_step = odometry_at_node[k].inverse() * odometry_at_node[k + 1];
+    const Rigid2 map_step = nodes[k].inverse() * nodes[k + 1];
+    const Rigid2 correction = map_step * odometry_step.inverse();
+    const double step = odometry_step.translation().norm(), turn = std::abs(odometry_step.theta_radians);
+    double u = step > 1e-3 ? p.node_from_robot.translation().norm() / step
+                           : (turn > 1e-4 ? std::abs(p.node_from_robot.theta_radians) / turn : 0.0);
+    u = std::clamp(u, 0.0, 1.0);
+    const Rigid2 partial{u * correction.x_meters, u * correction.y_meters, u * correction.theta_radians};
+    return nodes[k] * partial * p.node_from_robot;
+  };
   if (!flags.GetString("out-trajectory").empty()) {
     std::ofstream out(flags.GetString("out-trajectory"));
     if (!out) {
@@ -152,7 +175,7 @@ int RunSlam(const std::vector<std::string>& args) {
     char line[160];
     for (const PendingPose& p : pending) {
       if (p.node_index < 0 || p.node_index >= static_cast<int>(nodes.size())) continue;
-      const Rigid2 pose = nodes[p.node_index] * p.node_from_robot;
+      const Rigid2 pose = resolve(p);
       std::snprintf(line, sizeof(line), "%.6f %.6f %.6f %.6f\n", p.stamp_seconds, pose.x_meters, pose.y_meters, pose.theta_radians);
       out << line;
     }
@@ -168,7 +191,7 @@ int RunSlam(const std::vector<std::string>& args) {
     std::vector<StampedPose> estimate;
     for (const PendingPose& p : pending) {
       if (p.node_index >= 0 && p.node_index < static_cast<int>(nodes.size())) {
-        estimate.push_back({p.stamp_seconds, nodes[p.node_index] * p.node_from_robot});
+        estimate.push_back({p.stamp_seconds, resolve(p)});
       }
     }
     std::vector<StampedPose> reference;
