@@ -19,7 +19,7 @@ endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d objdetect imgcodecs)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d objdetect)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.81 REQUIRED)
 find_package(PNG REQUIRED)
@@ -33,6 +33,7 @@ include_directories(${CMAKE_SOURCE_DIR})
 
 # Each folder is a library that links only what it may use (see each folder's README).
 add_subdirectory(mapping)
+add_subdirectory(codec)
 add_subdirectory(drivers)
 add_subdirectory(server)
 add_subdirectory(cli)

@@ -30,7 +30,7 @@ int RunMap(const std::vector<std::string>& args) {
               "Writes every layer as PNG for people and lossless files for tools, and the object\n"
               "instances as JSON:\n"
               "  PREFIX.pgm/.yaml/.png   occupancy (ROS map_server); the YAML's origin holds for all layers\n"
-              "  PREFIX.temperature.png/.tiff, PREFIX.objects.png/.tiff, PREFIX.object_class.png\n"
+              "  PREFIX.temperature.png/.pfm, PREFIX.objects.png/.pfm, PREFIX.object_class.png\n"
               "  PREFIX.instances.json   object instances (and those removed) in the map frame");
   flags.String("log", "", "log with laser, odometry and camera lines (plain or .gz)", /*required=*/true);
   flags.String("out-map", "", "output prefix", /*required=*/true);
@@ -141,7 +141,7 @@ int RunMap(const std::vector<std::string>& args) {
                static_cast<unsigned long long>(errors.scans), static_cast<unsigned long long>(errors.thermal_frames),
                static_cast<unsigned long long>(errors.camera_frames), mapper.instances().size(), removed.size(),
                data_seconds, wall, data_seconds / std::max(wall, 1e-9), PeakMemoryMegabytes());
-  std::fprintf(stderr, "map: wrote %s.{pgm,yaml,png,temperature.png,temperature.tiff,objects.png,objects.tiff,object_class.png,instances.json}\n",
+  std::fprintf(stderr, "map: wrote %s.{pgm,yaml,png,temperature.png,temperature.pfm,objects.png,objects.pfm,object_class.png,instances.json}\n",
                prefix.c_str());
   return 0;
 }

@@ -30,4 +30,4 @@ add_library(richmap_replay STATIC
   replay/replay_source.cpp
 )
 target_link_libraries(richmap_replay PUBLIC richmap_mapping ZLIB::ZLIB Threads::Threads
-  PRIVATE opencv_imgcodecs OpenSSL::Crypto)
+  PRIVATE richmap_codec OpenSSL::Crypto)

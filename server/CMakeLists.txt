@@ -15,4 +15,4 @@ target_link_libraries(richmap_server PUBLIC richmap_mapping richmap_export nlohm
   PRIVATE OpenSSL::SSL OpenSSL::Crypto)
 
 add_library(richmap_export STATIC export/map_image.cpp export/rich_layers_export.cpp)
-target_link_libraries(richmap_export PUBLIC richmap_mapping PNG::PNG PRIVATE opencv_imgcodecs)
+target_link_libraries(richmap_export PUBLIC richmap_mapping PRIVATE richmap_codec)

@@ -4,7 +4,8 @@
 #include <cmath>
 
 #include <openssl/evp.h>
-#include <opencv2/imgcodecs.hpp>
+
+#include "codec/png_codec.h"
 
 namespace richmap::carmen {
 
@@ -56,36 +57,18 @@ StatusOr<std::vector<std::uint8_t>> EncodePng16(const std::vector<std::uint16_t>
     return Status::Error("thermal PNG: " + std::to_string(counts.size()) + " counts for " + std::to_string(width) + "x" +
                          std::to_string(height));
   }
-  const cv::Mat image(height, width, CV_16UC1, const_cast<std::uint16_t*>(counts.data()));
-  std::vector<std::uint8_t> png;
   // Compression 3 of 9: most of the size gain of 9 at a fraction of its time.
-  if (!cv::imencode(".png", image, png, {cv::IMWRITE_PNG_COMPRESSION, 3})) return Status::Error("thermal PNG: encoding failed");
-  return png;
+  return codec::EncodePng(width, height, 1, 16, counts.data(), 3);
 }
 
 StatusOr<std::vector<std::uint16_t>> DecodePng16(const std::vector<std::uint8_t>& png, int width, int height) {
-  static const std::uint8_t kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (png.size() < 8 || !std::equal(kSignature, kSignature + 8, png.begin())) {
-    return Status::Error("thermal payload is not a PNG");
-  }
-  cv::Mat image;
-  try {
-    image = cv::imdecode(png, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    image.release();
-  }
-  if (image.empty()) return Status::Error("thermal PNG is corrupt or truncated");
-  if (image.channels() != 1 || (image.depth() != CV_16U && image.depth() != CV_8U)) {
-    return Status::Error("thermal PNG must be single-channel 8 or 16 bit");
-  }
-  if (image.cols != width || image.rows != height) {
-    return Status::Error("thermal PNG is " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+  StatusOr<codec::GreyImage> image = codec::DecodeGreyPng(png);
+  if (!image.ok()) return Status::Error("thermal payload: " + image.status().message());
+  if (image->width != width || image->height != height) {
+    return Status::Error("thermal PNG is " + std::to_string(image->width) + "x" + std::to_string(image->height) +
                          ", the line says " + std::to_string(width) + "x" + std::to_string(height));
   }
-  if (image.depth() == CV_8U) image.convertTo(image, CV_16U);
-  std::vector<std::uint16_t> counts(static_cast<std::size_t>(width) * height);
-  for (int r = 0; r < height; ++r) std::copy_n(image.ptr<std::uint16_t>(r), width, counts.data() + static_cast<std::size_t>(r) * width);
-  return counts;
+  return std::move(image->pixels);
 }
 
 }  // namespace richmap::carmen

@@ -2,39 +2,12 @@
 
 #include <fstream>
 
-#include <png.h>
+#include "codec/png_codec.h"
 
 namespace richmap::server {
 
 StatusOr<std::vector<std::uint8_t>> EncodePng(int width, int height, int channels, const std::uint8_t* pixels) {
-  if (width <= 0 || height <= 0 || (channels != 1 && channels != 3)) return Status::Error("EncodePng: bad image");
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png ? png_create_info_struct(png) : nullptr;
-  if (png == nullptr || info == nullptr) {
-    png_destroy_write_struct(&png, &info);
-    return Status::Error("EncodePng: libpng init failed");
-  }
-  std::vector<std::uint8_t> out;
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return Status::Error("EncodePng: libpng failed");
-  }
-  png_set_write_fn(
-      png, &out,
-      [](png_structp p, png_bytep data, png_size_t n) {
-        auto* v = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(p));
-        v->insert(v->end(), data, data + n);
-      },
-      nullptr);
-  png_set_IHDR(png, info, width, height, 8, channels == 3 ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int row = 0; row < height; ++row) {
-    png_write_row(png, const_cast<png_bytep>(pixels + static_cast<std::size_t>(row) * width * channels));
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return out;
+  return codec::EncodePng(width, height, channels, 8, pixels);
 }
 
 Status WritePng(const std::string& path, int width, int height, int channels, const std::uint8_t* pixels) {

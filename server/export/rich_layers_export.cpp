@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <fstream>
+#include <vector>
 
 #include "server/export/map_image.h"
 
@@ -27,14 +27,19 @@ std::array<std::uint8_t, 3> HeatColour(float celsius) {
   return rgb;
 }
 
-Status WriteImage(const std::string& path, const cv::Mat& image) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, image);
-  } catch (const cv::Exception& e) {
-    return Status::Error(path + ": cannot write: " + e.err);
+// PFM (portable float map): a short text header, then float32 rows bottom first, little-endian
+// (the negative scale says so). Lossless, NaN kept, read by OpenCV, ImageMagick, GIMP and a
+// few lines of numpy.
+Status WritePfm(const std::string& path, int width, int height, const std::vector<float>& rows_top_first) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) return Status::Error(path + ": cannot write");
+  out << "Pf\n" << width << " " << height << "\n-1.0\n";
+  for (int row = height - 1; row >= 0; --row) {
+    out.write(reinterpret_cast<const char*>(rows_top_first.data() + static_cast<std::size_t>(row) * width),
+              static_cast<std::streamsize>(sizeof(float) * width));
   }
-  return ok ? Status::Ok() : Status::Error(path + ": cannot write");
+  out.flush();
+  return out ? Status::Ok() : Status::Error(path + ": write failed");
 }
 
 }  // namespace
@@ -47,9 +52,9 @@ Status WriteRichLayers(const GridGeometry& geometry, const TemperatureGrid& temp
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::vector<std::uint8_t> heat_rgb(static_cast<std::size_t>(width) * height * 3, 0);
   std::vector<std::uint8_t> object_rgb(static_cast<std::size_t>(width) * height * 3, 0);
-  cv::Mat celsius(height, width, CV_32F, cv::Scalar(nan));
-  cv::Mat probability(height, width, CV_32F, cv::Scalar(nan));
-  cv::Mat object_class(height, width, CV_8U, cv::Scalar(0));
+  std::vector<float> celsius(static_cast<std::size_t>(width) * height, nan);
+  std::vector<float> probability(celsius.size(), nan);
+  std::vector<std::uint8_t> object_class(celsius.size(), 0);
   for (int row = 0; row < height; ++row) {
     const int cy = cell0.y() + (height - 1 - row);  // top row north
     for (int col = 0; col < width; ++col) {
@@ -57,14 +62,14 @@ Status WriteRichLayers(const GridGeometry& geometry, const TemperatureGrid& temp
       const std::size_t i = (static_cast<std::size_t>(row) * width + col) * 3;
       const TemperatureCell& t = temperature.Get(cell);
       if (t.known()) {
-        celsius.at<float>(row, col) = t.celsius;
+        celsius[i / 3] = t.celsius;
         const auto rgb = HeatColour(t.celsius);
         std::copy(rgb.begin(), rgb.end(), heat_rgb.begin() + static_cast<std::ptrdiff_t>(i));
       }
       const ObjectCell& o = objects.Get(cell);
       if (o.known()) {
-        probability.at<float>(row, col) = o.probability();
-        object_class.at<std::uint8_t>(row, col) = o.object_class;
+        probability[i / 3] = o.probability();
+        object_class[i / 3] = o.object_class;
         const float p = o.probability();
         const std::uint8_t grey = 40;
         if (o.object_class == 1) {
@@ -81,10 +86,10 @@ Status WriteRichLayers(const GridGeometry& geometry, const TemperatureGrid& temp
     }
   }
   if (Status s = WritePng(prefix + ".temperature.png", width, height, 3, heat_rgb.data()); !s.ok()) return s;
-  if (Status s = WriteImage(prefix + ".temperature.tiff", celsius); !s.ok()) return s;
+  if (Status s = WritePfm(prefix + ".temperature.pfm", width, height, celsius); !s.ok()) return s;
   if (Status s = WritePng(prefix + ".objects.png", width, height, 3, object_rgb.data()); !s.ok()) return s;
-  if (Status s = WriteImage(prefix + ".objects.tiff", probability); !s.ok()) return s;
-  return WritePng(prefix + ".object_class.png", width, height, 1, object_class.data);
+  if (Status s = WritePfm(prefix + ".objects.pfm", width, height, probability); !s.ok()) return s;
+  return WritePng(prefix + ".object_class.png", width, height, 1, object_class.data());
 }
 
 }  // namespace richmap::server
