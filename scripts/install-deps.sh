@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build ccache pkg-config git
   libboost1.81-dev        # Beast + Asio (header-only parts)
-  libopencv-dev           # core/imgproc/calib3d/objdetect in mapping/, imgcodecs in tools
+  libopencv-dev           # core/imgproc/calib3d/objdetect in mapping/ (not imgcodecs: it drags in GDAL)
   libeigen3-dev
   nlohmann-json3-dev
   libpng-dev
