@@ -22,10 +22,10 @@ namespace richmap {
 struct CorrelativeMatcherOptions {
   double linear_window_meters = 1.3;  // search +- this around the prior
   double angular_window_radians = DegreesToRadians(40.0);
-  double sigma_meters = 0.06;         // width of the likelihood field
+  double sigma_meters = 0.15;         // width of the likelihood field: wide enough to find the basin 1 m away, the hill-climb refines
   // A point landing in space the map has seen free costs this much (negative evidence):
   // without it a pose that drops half the scan into an open room can outscore the truth.
-  double free_space_penalty = 0.5;
+  double free_space_penalty = 1.0;
   double field_radius_meters = 16.0;  // map area around the prior used; farther points are dropped
   int pyramid_depth = 4;              // top blocks of 2^depth cells
   Status Validate() const;

@@ -68,7 +68,10 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
     return Status::Error("slam: scan at t=" + std::to_string(scan.stamp_seconds) + " has no odometry pose (use --no-odometry)");
   }
   ++statistics_.scans;
-  const double seconds_since_last_scan = std::clamp(scan.stamp_seconds - last_scan_stamp_seconds_, 0.0, 1e3);
+  // A scan stamped before the last one (it happens in real logs) says nothing about how far
+  // the robot went: treat it as a long gap, so the motion search uses its full window.
+  const double raw_dt = scan.stamp_seconds - last_scan_stamp_seconds_;
+  const double seconds_since_last_scan = raw_dt > 0.0 ? std::min(raw_dt, 1e3) : 1e3;
   last_scan_stamp_seconds_ = scan.stamp_seconds;
   const PreparedScan prepared = matcher_.Prepare(scan, options_.resolution_meters);
   auto shared_scan = std::make_shared<const LaserScan>(scan);
@@ -109,8 +112,24 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
       field_particle_ = best_index;
       field_node_count_ = node_count_;
     }
-    const CorrelativeResult match = correlative_.Match(field_, prepared, latest, linear, angular);
+    CorrelativeResult match = correlative_.Match(field_, prepared, latest, linear, angular);
+    // A best match near the edge of a window narrowed by the time since the last scan may
+    // have its true optimum outside it: stamps in real logs are not always what they say (a
+    // scan stamped 50 ms after the last but turned 28 degrees). Search the full window then.
+    const Rigid2 found = latest.inverse() * match.pose;
+    const bool at_edge = (linear < options_.correlative.linear_window_meters &&
+                          std::max(std::abs(found.x_meters), std::abs(found.y_meters)) > 0.7 * linear) ||
+                         (angular < options_.correlative.angular_window_radians &&
+                          std::abs(found.theta_radians) > 0.7 * angular);
+    // So may a match that fits clearly worse than the last scan's did.
+    const bool poor = match.score < 0.85 * last_match_score_;
+    if (at_edge || poor) {
+      const CorrelativeResult wide = correlative_.Match(field_, prepared, latest, options_.correlative.linear_window_meters,
+                                                        options_.correlative.angular_window_radians);
+      if (wide.score > match.score) match = wide;
+    }
     increment = best.pose.inverse() * match.pose;
+    last_match_score_ = match.score;
   }
   latest_node_index_ = best.node->index;
   latest_node_from_robot_ = increment;

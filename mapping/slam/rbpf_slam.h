@@ -156,6 +156,7 @@ class RbpfSlam {
   CorrelativeField field_;
   int field_particle_ = -1;
   int field_node_count_ = -1;
+  double last_match_score_ = 0.0;  // the correlative score of the previous scan (no odometry)
   std::mt19937_64 resample_rng_;
 };
 
