@@ -11,18 +11,14 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/support/loopback.h"
+
 namespace richmap::server {
 namespace {
 
 // A blocking loopback client: sends bytes, reads until the server closes or `limit` bytes.
 std::string Exchange(int port, const std::string& request, std::size_t limit = 1 << 20) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  REQUIRE(fd >= 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<std::uint16_t>(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  REQUIRE(connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0);
+  const int fd = testing::ConnectLoopback(port);
   std::size_t sent = 0;
   while (sent < request.size()) {
     const ssize_t n = send(fd, request.data() + sent, request.size() - sent, MSG_NOSIGNAL);

@@ -16,9 +16,12 @@
 #include <openssl/x509.h>
 
 #include "server/http/http_server.h"
+#include "tests/support/loopback.h"
 
 namespace richmap::server {
 namespace {
+
+using testing::ConnectLoopback;
 
 struct Pem {
   std::string certificate, key;
@@ -49,17 +52,6 @@ Pem SelfSignedCertificate() {
   pem.certificate = ToPem([&](BIO* b) { return PEM_write_bio_X509(b, x509.get()); });
   pem.key = ToPem([&](BIO* b) { return PEM_write_bio_PrivateKey(b, key.get(), nullptr, nullptr, 0, nullptr, nullptr); });
   return pem;
-}
-
-int ConnectLoopback(int port) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  REQUIRE(fd >= 0);
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_port = htons(static_cast<std::uint16_t>(port));
-  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  REQUIRE(connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0);
-  return fd;
 }
 
 // A blocking TLS client (no certificate check: the certificate is our own throwaway). Returns
