@@ -127,5 +127,36 @@ TEST_CASE("A reading is processed only after 0.25 m or 10 degrees of motion", "[
   CHECK(*slam.AddScan(RoomScan(Rigid2{0.3, 0, 0.5}), Rigid2{0.3, 0, 0.5}));
 }
 
+TEST_CASE("Without odometry the motion is found even when stamps understate it", "[mapping][slam]") {
+  SlamOptions options;
+  options.particles = 4;
+  options.use_odometry = false;
+  auto scan_at = [](double stamp, const Rigid2& pose) {
+    LaserScan scan = RoomScan(pose);
+    scan.stamp_seconds = stamp;
+    return scan;
+  };
+  auto error = [](const RbpfSlam& slam, const Rigid2& truth) {
+    const Rigid2 estimate = slam.particle(slam.best_particle()).pose * slam.latest_node_from_robot();
+    return std::make_pair((estimate.translation() - truth.translation()).norm(),
+                          std::abs(NormalizeAngleRadians(estimate.theta_radians - truth.theta_radians)));
+  };
+  RbpfSlam slam(options);
+  REQUIRE(slam.AddScan(scan_at(10.0, Rigid2{}), std::nullopt).ok());
+  // 25 ms later by its stamp, but 0.5 m and 20 degrees on (real logs: a scan kept after a gap,
+  // stamped wrong): the narrow window's best lies at its edge, so the full window is searched.
+  const Rigid2 moved{0.5, 0.1, DegreesToRadians(20.0)};
+  REQUIRE(slam.AddScan(scan_at(10.025, moved), std::nullopt).ok());
+  auto [metres, radians] = error(slam, moved);
+  CHECK(metres < 0.05);
+  CHECK(radians < DegreesToRadians(1.0));
+  // Stamped before the last scan: nothing is known of the time between, so the full window.
+  const Rigid2 turned{0.6, 0.2, DegreesToRadians(45.0)};
+  REQUIRE(slam.AddScan(scan_at(9.9, turned), std::nullopt).ok());
+  std::tie(metres, radians) = error(slam, turned);
+  CHECK(metres < 0.05);
+  CHECK(radians < DegreesToRadians(1.0));
+}
+
 }  // namespace
 }  // namespace richmap
