@@ -51,7 +51,7 @@ richmap_test(drivers_tests
     drivers/replay/carmen_format_test.cpp
     drivers/replay/carmen_reader_test.cpp
     drivers/replay/camera_lines_test.cpp
-  LIBS richmap_simulator richmap_replay)
+  LIBS richmap_simulator richmap_replay richmap_codec)
 
 richmap_test(server_tests
   SOURCES

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "drivers/replay/carmen_format.h"
+#include "codec/png_codec.h"
 #include "drivers/replay/frame_codec.h"
 #include "mapping/sensor/jpeg_codec.h"
 
@@ -73,6 +74,21 @@ TEST_CASE("A thermal frame in C round-trips through its log line to 0.05 K", "[d
   REQUIRE(raw_back.ok());
   CHECK(std::get<ThermalFrame>(*raw_back).raw_counts == raw.raw_counts);
   CHECK(std::get<ThermalFrame>(*raw_back).kelvin_per_count == 0.04);
+}
+
+TEST_CASE("A non-radiometric camera's 8-bit intensity frame reads through its span", "[drivers][replay]") {
+  // Intensity 0..255 over a span its gain and level set, here 0..255 C: 1 K per count from 0 C.
+  const std::vector<std::uint8_t> intensity = {0, 20, 100, 255, 60, 61};
+  const StatusOr<std::vector<std::uint8_t>> png = codec::EncodePng(3, 2, 1, 8, intensity.data());
+  REQUIRE(png.ok());
+  const std::string line = "RICHMAP_THERMAL ir8 3 2 1.0 273.15 " + EncodeBase64(png->data(), png->size()) + " 5.0 h 5.0";
+  const StatusOr<Record> r = ParseLine(line, {});
+  INFO(r.status().message());
+  REQUIRE(r.ok());
+  const auto& frame = std::get<ThermalFrame>(*r);
+  CHECK(frame.raw_counts == std::vector<std::uint16_t>{0, 20, 100, 255, 60, 61});
+  CHECK(frame.TemperatureCelsiusAt(2, 0) == Approx(100.0f));
+  CHECK(frame.TemperatureCelsiusAt(1, 1) == Approx(60.0f));
 }
 
 TEST_CASE("A camera frame's boxes and JPEG round-trip through its log line", "[drivers][replay]") {
@@ -150,3 +166,31 @@ TEST_CASE("Corrupt camera lines are refused naming the field", "[drivers][replay
 
 }  // namespace
 }  // namespace richmap::carmen
+
+namespace richmap::codec {
+namespace {
+
+TEST_CASE("PNG decoding refuses colour, truncated and corrupt images with a message", "[drivers][replay]") {
+  const std::vector<std::uint16_t> counts(64 * 48, 2931);
+  const StatusOr<std::vector<std::uint8_t>> png = EncodePng(64, 48, 1, 16, counts.data());
+  REQUIRE(png.ok());
+  const StatusOr<GreyImage> back = DecodeGreyPng(*png);
+  REQUIRE(back.ok());
+  CHECK(back->pixels == counts);
+  for (std::size_t cut : {png->size() / 2, png->size() - 13, std::size_t{40}}) {
+    const StatusOr<GreyImage> r = DecodeGreyPng(std::vector<std::uint8_t>(png->begin(), png->begin() + cut));
+    INFO(cut << " bytes: " << r.status().message());
+    CHECK_FALSE(r.ok());
+  }
+  std::vector<std::uint8_t> flipped = *png;
+  for (std::size_t i = 60; i < flipped.size(); i += 7) flipped[i] ^= 0x5a;
+  CHECK_FALSE(DecodeGreyPng(flipped).ok());
+  const std::vector<std::uint8_t> rgb_pixels(8 * 8 * 3, 100);
+  const StatusOr<GreyImage> rgb = DecodeGreyPng(*EncodePng(8, 8, 3, 8, rgb_pixels.data()));
+  REQUIRE_FALSE(rgb.ok());
+  CHECK(rgb.status().message().find("single-channel grey") != std::string::npos);
+  CHECK_FALSE(EncodePng(0, 8, 1, 8, rgb_pixels.data()).ok());
+}
+
+}  // namespace
+}  // namespace richmap::codec
