@@ -59,17 +59,17 @@ Status WriteRichLayers(const GridGeometry& geometry, const TemperatureGrid& temp
     const int cy = cell0.y() + (height - 1 - row);  // top row north
     for (int col = 0; col < width; ++col) {
       const Eigen::Vector2i cell(cell0.x() + col, cy);
-      const std::size_t i = (static_cast<std::size_t>(row) * width + col) * 3;
+      const std::size_t pixel = static_cast<std::size_t>(row) * width + col, i = 3 * pixel;
       const TemperatureCell& t = temperature.Get(cell);
       if (t.known()) {
-        celsius[i / 3] = t.celsius;
+        celsius[pixel] = t.celsius;
         const auto rgb = HeatColour(t.celsius);
         std::copy(rgb.begin(), rgb.end(), heat_rgb.begin() + static_cast<std::ptrdiff_t>(i));
       }
       const ObjectCell& o = objects.Get(cell);
       if (o.known()) {
-        probability[i / 3] = o.probability();
-        object_class[i / 3] = o.object_class;
+        probability[pixel] = o.probability();
+        object_class[pixel] = o.object_class;
         const float p = o.probability();
         const std::uint8_t grey = 40;
         if (o.object_class == 1) {

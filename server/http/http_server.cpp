@@ -289,9 +289,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
     request.target = std::string(req.target());
     request.body = req.body();
     for (const auto& field : req) request.headers.emplace_back(std::string(field.name_string()), std::string(field.value()));
-    const Role role = hub().live.role_of ? hub().live.role_of(request) : Role::kCommander;
     if (websocket::is_upgrade(req)) {
       if (req.target() != "/ws") return Reply(Convert(JsonError(404, "WebSocket only at /ws"), 11, false));
+      // The upgrade's role is the connection's; plain requests are authorised by the handler.
+      const Role role = hub().live.role_of ? hub().live.role_of(request) : Role::kCommander;
       std::make_shared<WebSocketSession<Stream>>(std::move(stream_), slot_.shared())->Accept(parser_->release(), role);
       return;
     }
@@ -350,22 +351,19 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
 // Plain HTTP and TLS on one port: the first bytes tell a TLS ClientHello from a request line.
 class DetectSession : public std::enable_shared_from_this<DetectSession> {
  public:
-  DetectSession(tcp::socket socket, std::shared_ptr<Hub> hub) : stream_(std::move(socket)), hub_(std::move(hub)) {
-    ++hub_->connections;  // held until a session takes the stream
-  }
-  ~DetectSession() { --hub_->connections; }
+  DetectSession(tcp::socket socket, std::shared_ptr<Hub> hub) : stream_(std::move(socket)), slot_(std::move(hub)) {}
 
   void Run() {
-    stream_.expires_after(std::chrono::seconds(hub_->options.request_timeout_seconds));
+    stream_.expires_after(std::chrono::seconds(slot_.hub().options.request_timeout_seconds));
     beast::async_detect_ssl(stream_, buffer_, [self = shared_from_this()](beast::error_code ec, bool tls) {
       if (ec) return;  // closed or timed out before saying anything
       if (tls) {
-        if (!self->hub_->tls) return;  // no certificate configured: a TLS client is dropped
-        std::make_shared<HttpSession<TlsStream>>(TlsStream(std::move(self->stream_), *self->hub_->tls),
-                                                 std::move(self->buffer_), self->hub_)
+        if (!self->slot_.hub().tls) return;  // no certificate configured: a TLS client is dropped
+        std::make_shared<HttpSession<TlsStream>>(TlsStream(std::move(self->stream_), *self->slot_.hub().tls),
+                                                 std::move(self->buffer_), self->slot_.shared())
             ->Run();
       } else {
-        std::make_shared<HttpSession<PlainStream>>(std::move(self->stream_), std::move(self->buffer_), self->hub_)->Run();
+        std::make_shared<HttpSession<PlainStream>>(std::move(self->stream_), std::move(self->buffer_), self->slot_.shared())->Run();
       }
     });
   }
@@ -373,7 +371,7 @@ class DetectSession : public std::enable_shared_from_this<DetectSession> {
  private:
   beast::tcp_stream stream_;
   beast::flat_buffer buffer_{8192};
-  std::shared_ptr<Hub> hub_;
+  ConnectionSlot slot_;  // held until a session takes the stream
 };
 
 }  // namespace

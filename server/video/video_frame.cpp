@@ -41,9 +41,10 @@ std::size_t VideoJpegOffset(const std::vector<std::uint8_t>& message) {
 std::string OverlayJson(const std::vector<Detection>& boxes, const std::vector<ProjectedBeam>& beams,
                         double laser_stamp_seconds) {
   auto round1 = [](double v) { return std::round(v * 10.0) / 10.0; };
+  auto round2 = [](double v) { return std::round(v * 100.0) / 100.0; };
   nlohmann::json box_list = nlohmann::json::array();
   for (const Detection& d : boxes) {
-    box_list.push_back({{"class", ToString(d.object_class)}, {"score", round1(d.score * 10.0) / 10.0},
+    box_list.push_back({{"class", ToString(d.object_class)}, {"score", round2(d.score)},
                         {"x", round1(d.box_pixels.x)}, {"y", round1(d.box_pixels.y)},
                         {"w", round1(d.box_pixels.width)}, {"h", round1(d.box_pixels.height)}});
   }
