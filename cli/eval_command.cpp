@@ -42,6 +42,14 @@ int RunEval(const std::vector<std::string>& args) {
   if (!trajectory.ok()) return fail(trajectory.status());
 
   nlohmann::json out = {{"trajectory", flags.GetString("trajectory")}, {"poses", trajectory->size()}, {"max_dt_seconds", max_dt}};
+  // A figure matched by stamp is only as good as the stamps: say when they repeat or go back.
+  if (const StampDefects d = FindStampDefects(*trajectory); d.repeated_stamps > 0 || d.earlier_than_previous > 0) {
+    out["stamp_defects"] = {{"repeated_stamps", d.repeated_stamps},
+                            {"repeated_with_other_pose", d.repeated_with_other_pose},
+                            {"earlier_than_previous_line", d.earlier_than_previous},
+                            {"first_earlier_pose_index", d.first_earlier_index},
+                            {"rule", "the first pose in file order of each repeated stamp is used"}};
+  }
   if (!flags.GetString("relations").empty()) {
     StatusOr<std::string> rtext = ReadTextFile(flags.GetString("relations"));
     if (!rtext.ok()) return fail(rtext.status());

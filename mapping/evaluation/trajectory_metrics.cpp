@@ -107,6 +107,34 @@ StatusOr<std::vector<StampedPose>> ParseTrajectory(std::string_view text, const 
   return poses;
 }
 
+StampDefects FindStampDefects(const std::vector<StampedPose>& poses) {
+  StampDefects defects;
+  std::vector<const StampedPose*> by_stamp;
+  by_stamp.reserve(poses.size());
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    by_stamp.push_back(&poses[i]);
+    if (i > 0 && poses[i].stamp_seconds < poses[i - 1].stamp_seconds) {
+      if (defects.earlier_than_previous++ == 0) defects.first_earlier_index = static_cast<int>(i);
+    }
+  }
+  std::stable_sort(by_stamp.begin(), by_stamp.end(),
+                   [](const StampedPose* a, const StampedPose* b) { return a->stamp_seconds < b->stamp_seconds; });
+  const StampedPose* group_first = nullptr;
+  for (const StampedPose* p : by_stamp) {
+    if (group_first != nullptr && p->stamp_seconds == group_first->stamp_seconds) {
+      ++defects.repeated_stamps;
+      const Rigid2& a = group_first->pose;
+      const Rigid2& b = p->pose;
+      if (a.x_meters != b.x_meters || a.y_meters != b.y_meters || a.theta_radians != b.theta_radians) {
+        ++defects.repeated_with_other_pose;
+      }
+    } else {
+      group_first = p;
+    }
+  }
+  return defects;
+}
+
 StatusOr<std::vector<Relation>> ParseRelations(std::string_view text, const std::string& source) {
   std::vector<Relation> relations;
   Status s = ForEachLine(text, source, [&](const std::vector<double>& v) {

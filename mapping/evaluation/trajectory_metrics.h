@@ -22,6 +22,17 @@ struct StampedPose {
   Rigid2 pose;
 };
 
+// What is wrong with a trajectory's stamps, in file order: a pose whose stamp repeats an
+// earlier one (and how many of those disagree with it about the pose), and a pose stamped
+// before the line above it. Either makes a stamp-matched figure depend on tie-breaking.
+struct StampDefects {
+  int repeated_stamps = 0;
+  int repeated_with_other_pose = 0;
+  int earlier_than_previous = 0;
+  int first_earlier_index = -1;  // 0-based index of the first pose stamped before its predecessor
+};
+StampDefects FindStampDefects(const std::vector<StampedPose>& poses_in_file_order);
+
 struct Relation {
   double first_stamp_seconds = 0.0;
   double second_stamp_seconds = 0.0;

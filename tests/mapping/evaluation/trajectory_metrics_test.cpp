@@ -78,6 +78,23 @@ std::vector<StampedPose> FlaserPoses(const std::string& path) {
   return poses;
 }
 
+TEST_CASE("FindStampDefects counts repeated and backward stamps in file order", "[mapping][evaluation]") {
+  const std::vector<StampedPose> poses = {
+      {1.0, Rigid2{0, 0, 0}}, {2.0, Rigid2{1, 0, 0}}, {2.0, Rigid2{1, 0, 0}},  // same pose repeated
+      {1.5, Rigid2{5, 0, 0}},                                                    // back in time
+      {3.0, Rigid2{2, 0, 0}}, {3.0, Rigid2{2, 1, 0}},                            // repeated, other pose
+  };
+  const StampDefects d = FindStampDefects(poses);
+  CHECK(d.repeated_stamps == 2);
+  CHECK(d.repeated_with_other_pose == 1);
+  CHECK(d.earlier_than_previous == 1);
+  CHECK(d.first_earlier_index == 3);
+  const StampDefects clean = FindStampDefects({{1.0, Rigid2{}}, {2.0, Rigid2{}}});
+  CHECK(clean.repeated_stamps == 0);
+  CHECK(clean.earlier_than_previous == 0);
+  CHECK(clean.first_earlier_index == -1);
+}
+
 TEST_CASE("The evaluator reproduces the published figures on the Intel data (skipped without ../shared/data)",
           "[mapping][evaluation][data]") {
   const std::string dir = std::string(RICHMAP_SHARED_DATA_DIR) + "/slam/intel/";
@@ -101,6 +118,10 @@ TEST_CASE("The evaluator reproduces the published figures on the Intel data (ski
   // a stable sort 0.0608 +- 0.0566. The mean is checked to be the published one within 5 mm.
   const auto full = ParseTrajectory(Slurp(dir + "intel.gmapping-full-rate.txt"), "full-rate");
   REQUIRE(full.ok());
+  const StampDefects defects = FindStampDefects(*full);
+  CHECK(defects.repeated_stamps == 2505);
+  CHECK(defects.repeated_with_other_pose > 1000);
+  CHECK(defects.earlier_than_previous == 696);
   const RelationResult all = EvaluateRelations(*full, *relations, 0.1);
   CHECK(all.used == 2984);
   CHECK(all.translation_meters.mean == Approx(0.070).margin(0.005));
