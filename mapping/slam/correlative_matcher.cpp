@@ -100,8 +100,18 @@ CorrelativeField CorrelativeMatcher::BuildField(const OccupancyGrid& grid, const
 
 CorrelativeResult CorrelativeMatcher::Match(const CorrelativeField& field, const PreparedScan& scan, const Rigid2& prior,
                                             double linear_window_meters, double angular_window_radians) const {
-  CorrelativeResult result{prior, 0.0};
-  if (scan.endpoints.empty() || field.empty()) return result;
+  const std::vector<CorrelativeResult> best =
+      MatchCandidates(field, scan, prior, linear_window_meters, angular_window_radians, 1, 0.0, 0.0);
+  return best.empty() ? CorrelativeResult{prior, 0.0} : best.front();
+}
+
+std::vector<CorrelativeResult> CorrelativeMatcher::MatchCandidates(const CorrelativeField& field, const PreparedScan& scan,
+                                                                   const Rigid2& prior, double linear_window_meters,
+                                                                   double angular_window_radians, int max_candidates,
+                                                                   double separation_meters, double separation_radians,
+                                                                   const ParallelFor& parallel, int tasks) const {
+  std::vector<CorrelativeResult> results;
+  if (scan.endpoints.empty() || field.empty() || max_candidates < 1) return results;
   const double res = field.resolution_meters;
   const int window = static_cast<int>(std::ceil(linear_window_meters / res));
   const Eigen::Vector2i origin = field.origin;
@@ -129,46 +139,75 @@ CorrelativeResult CorrelativeMatcher::Match(const CorrelativeField& field, const
     }
   }
 
-  // Best-first branch and bound.
+  auto translation_of = [&](const Candidate& c) { return Eigen::Vector2d(c.tx * res, c.ty * res); };
+  auto same_hypothesis = [&](const Candidate& x, const Candidate& y) {
+    return (translation_of(x) - translation_of(y)).norm() < separation_meters &&
+           std::abs(angles[x.angle] - angles[y.angle]) < separation_radians;
+  };
+  auto by_bound_descending = [](const Candidate& x, const Candidate& y) { return x.bound > y.bound; };
+  // Adds a leaf to a best-first list in which no two are the same hypothesis.
+  auto offer = [&](std::vector<Candidate>* top, const Candidate& c) {
+    for (const Candidate& t : *top) {
+      if (same_hypothesis(t, c) && t.bound >= c.bound) return;
+    }
+    top->erase(std::remove_if(top->begin(), top->end(), [&](const Candidate& t) { return same_hypothesis(t, c); }),
+               top->end());
+    top->insert(std::upper_bound(top->begin(), top->end(), c, by_bound_descending), c);
+    if (static_cast<int>(top->size()) > max_candidates) top->pop_back();
+  };
+
+  // Best-first branch and bound over the angles a % tasks == task. The best leaves found so
+  // far are kept; a block is searched only if it could beat the worst of a full list.
+  tasks = std::max(1, std::min<int>(tasks, static_cast<int>(rotated.size())));
+  std::vector<std::vector<Candidate>> found(tasks);
   const int block = 1 << depth;
-  std::vector<Candidate> stack;
-  for (int a = 0; a < static_cast<int>(rotated.size()); ++a) {
-    for (int ty = -window; ty <= window; ty += block) {
-      for (int tx = -window; tx <= window; tx += block) {
-        stack.push_back({a, tx, ty, depth, Sum(levels[depth], rotated[a], tx, ty)});
+  parallel(tasks, [&](int task) {
+    std::vector<Candidate> stack;
+    for (int a = task; a < static_cast<int>(rotated.size()); a += tasks) {
+      for (int ty = -window; ty <= window; ty += block) {
+        for (int tx = -window; tx <= window; tx += block) {
+          stack.push_back({a, tx, ty, depth, Sum(levels[depth], rotated[a], tx, ty)});
+        }
       }
     }
-  }
-  std::sort(stack.begin(), stack.end(), [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; });
-  double best_score = -1.0;
-  Candidate best{angle_steps, 0, 0, 0, 0.0};
-  while (!stack.empty()) {
-    const Candidate c = stack.back();
-    stack.pop_back();
-    if (c.bound <= best_score) continue;  // the stack's top is its best: nothing left can win
-    if (c.depth == 0) {
-      // Among equal scores, prefer the smaller motion.
-      best_score = c.bound;
-      best = c;
-      continue;
-    }
-    const int half = 1 << (c.depth - 1);
-    std::vector<Candidate> children;
-    for (int dy : {0, half}) {
-      for (int dx : {0, half}) {
-        const int tx = c.tx + dx, ty = c.ty + dy;
-        if (tx > window || ty > window) continue;
-        children.push_back({c.angle, tx, ty, c.depth - 1, Sum(levels[c.depth - 1], rotated[c.angle], tx, ty)});
+    std::sort(stack.begin(), stack.end(), [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; });
+    std::vector<Candidate>& top = found[task];
+    auto threshold = [&] { return static_cast<int>(top.size()) < max_candidates ? -1e300 : top.back().bound; };
+    while (!stack.empty()) {
+      const Candidate c = stack.back();
+      stack.pop_back();
+      if (c.bound <= threshold()) continue;
+      if (c.depth == 0) {
+        offer(&top, c);
+        continue;
+      }
+      const int half = 1 << (c.depth - 1);
+      std::vector<Candidate> children;
+      for (int dy : {0, half}) {
+        for (int dx : {0, half}) {
+          const int tx = c.tx + dx, ty = c.ty + dy;
+          if (tx > window || ty > window) continue;
+          children.push_back({c.angle, tx, ty, c.depth - 1, Sum(levels[c.depth - 1], rotated[c.angle], tx, ty)});
+        }
+      }
+      std::sort(children.begin(), children.end(), [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; });
+      const double t = threshold();
+      for (const Candidate& child : children) {
+        if (child.bound > t) stack.push_back(child);
       }
     }
-    std::sort(children.begin(), children.end(), [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; });
-    for (const Candidate& child : children) {
-      if (child.bound > best_score) stack.push_back(child);
-    }
+  });
+  std::vector<Candidate> all;
+  for (const auto& f : found) all.insert(all.end(), f.begin(), f.end());
+  std::sort(all.begin(), all.end(), by_bound_descending);
+  std::vector<Candidate> top;
+  for (const Candidate& c : all) offer(&top, c);
+  const double points = static_cast<double>(std::max<std::size_t>(1, rotated[angle_steps].size()));
+  for (const Candidate& c : top) {
+    results.push_back({Rigid2{prior.x_meters + c.tx * res, prior.y_meters + c.ty * res, NormalizeAngleRadians(angles[c.angle])},
+                       c.bound / points});
   }
-  result.pose = Rigid2{prior.x_meters + best.tx * res, prior.y_meters + best.ty * res, NormalizeAngleRadians(angles[best.angle])};
-  result.score = best_score / std::max<std::size_t>(1, rotated[best.angle].size());
-  return result;
+  return results;
 }
 
 }  // namespace richmap

@@ -12,6 +12,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "mapping/common/parallel_for.h"
 #include "mapping/common/rigid2.h"
 #include "mapping/common/status.h"
 #include "mapping/grid/occupancy_grid.h"
@@ -54,6 +55,16 @@ class CorrelativeMatcher {
   CorrelativeField BuildField(const OccupancyGrid& grid, const Eigen::Vector2d& center_meters) const;
   CorrelativeResult Match(const CorrelativeField& field, const PreparedScan& scan, const Rigid2& prior,
                           double linear_window_meters, double angular_window_radians) const;
+
+  // Up to `max_candidates` hypotheses, best first: the best pose, then the best ones not
+  // within `separation_meters` and `separation_radians` of a better one. An ambiguous scan
+  // (a corridor, a symmetric room) has several that score nearly alike. The angles are
+  // split among `tasks` searches run through `parallel`; the best pose is the same.
+  std::vector<CorrelativeResult> MatchCandidates(const CorrelativeField& field, const PreparedScan& scan, const Rigid2& prior,
+                                                 double linear_window_meters, double angular_window_radians,
+                                                 int max_candidates, double separation_meters,
+                                                 double separation_radians, const ParallelFor& parallel = SequentialFor,
+                                                 int tasks = 1) const;
 
   // Builds the field around `prior` and searches the full window.
   CorrelativeResult Match(const OccupancyGrid& grid, const PreparedScan& scan, const Rigid2& prior) const {

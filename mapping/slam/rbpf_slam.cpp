@@ -6,10 +6,11 @@
 #include <Eigen/Cholesky>
 
 namespace richmap {
-
-void SequentialFor(int count, const std::function<void(int)>& body) {
-  for (int i = 0; i < count; ++i) body(i);
-}
+namespace {
+// Two matches closer than this are one hypothesis.
+constexpr double kHypothesisSeparationMeters = 0.25;
+const double kHypothesisSeparationRadians = DegreesToRadians(8.0);
+}  // namespace
 
 Status SlamOptions::Validate() const {
   if (particles < 1 || particles > 1000) return Status::Error("slam.particles: must be 1..1000");
@@ -20,6 +21,12 @@ Status SlamOptions::Validate() const {
   if (!(resample_threshold > 0.0 && resample_threshold <= 1.0)) return Status::Error("slam.resample_threshold: must be in (0, 1]");
   if (!(max_usable_range_meters > 0.5)) return Status::Error("slam.max_usable_range_meters: must be > 0.5");
   if (!(likelihood_gain >= 1.0)) return Status::Error("slam.likelihood_gain: must be >= 1");
+  if (local_map_nodes < 1 || local_map_nodes > 1000) return Status::Error("slam.local_map_nodes: must be 1..1000");
+  if (prior_candidates < 1 || prior_candidates > 16) return Status::Error("slam.prior_candidates: must be 1..16");
+  if (!(see_through_penalty >= 0.0) || !(lateral_penalty_per_square_meter >= 0.0) ||
+      !(constant_velocity_penalty_per_square_meter >= 0.0)) {
+    return Status::Error("slam.see_through_penalty/lateral_penalty_per_square_meter/constant_velocity_penalty_per_square_meter: must be >= 0");
+  }
   for (const Status& s : {motion.Validate(), matcher.Validate(), correlative.Validate()}) {
     if (!s.ok()) return s;
   }
@@ -36,6 +43,7 @@ RbpfSlam::RbpfSlam(const SlamOptions& options, ParallelFor parallel)
         return m;
       }()),
       correlative_(options.correlative),
+      local_map_(options.resolution_meters),
       resample_rng_(options.seed) {
   insertion_.max_usable_range_meters = options.max_usable_range_meters;
   particles_.resize(options.particles, Particle{Rigid2{}, 0.0, OccupancyGrid(options.resolution_meters), nullptr});
@@ -99,37 +107,7 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
   if (options_.use_odometry) {
     increment = odometry_at_node_.inverse() * *odom_from_robot;
   } else {
-    // Search around the latest estimate (the last scan's, processed or not).
-    const Rigid2 latest = best.pose * latest_node_from_robot_;
-    const double dt = seconds_since_last_scan;
-    const double linear = std::min(options_.correlative.linear_window_meters, 0.1 + options_.max_speed_meters_per_second * dt);
-    const double angular = std::min(options_.correlative.angular_window_radians,
-                                    DegreesToRadians(2.0) + options_.max_turn_radians_per_second * dt);
-    const int best_index = best_particle();
-    if (field_.empty() || field_particle_ != best_index || field_node_count_ != node_count_ ||
-        (field_.center_meters - latest.translation()).norm() > 0.25 * options_.correlative.field_radius_meters) {
-      field_ = correlative_.BuildField(best.grid, latest.translation());
-      field_particle_ = best_index;
-      field_node_count_ = node_count_;
-    }
-    CorrelativeResult match = correlative_.Match(field_, prepared, latest, linear, angular);
-    // A best match near the edge of a window narrowed by the time since the last scan may
-    // have its true optimum outside it: stamps in real logs are not always what they say (a
-    // scan stamped 50 ms after the last but turned 28 degrees). Search the full window then.
-    const Rigid2 found = latest.inverse() * match.pose;
-    const bool at_edge = (linear < options_.correlative.linear_window_meters &&
-                          std::max(std::abs(found.x_meters), std::abs(found.y_meters)) > 0.7 * linear) ||
-                         (angular < options_.correlative.angular_window_radians &&
-                          std::abs(found.theta_radians) > 0.7 * angular);
-    // So may a match that fits clearly worse than the last scan's did.
-    const bool poor = match.score < 0.85 * last_match_score_;
-    if (at_edge || poor) {
-      const CorrelativeResult wide = correlative_.Match(field_, prepared, latest, options_.correlative.linear_window_meters,
-                                                        options_.correlative.angular_window_radians);
-      if (wide.score > match.score) match = wide;
-    }
-    increment = best.pose.inverse() * match.pose;
-    last_match_score_ = match.score;
+    increment = ScanMatchedIncrement(prepared, seconds_since_last_scan);
   }
   latest_node_index_ = best.node->index;
   latest_node_from_robot_ = increment;
@@ -161,6 +139,78 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
   latest_node_index_ = node_index;
   latest_node_from_robot_ = Rigid2{};
   return true;
+}
+
+Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double seconds_since_last_scan) {
+  const int best_index = best_particle();
+  const Particle& best = particles_[best_index];
+  // Search around the latest estimate (the last scan's, processed or not).
+  const Rigid2 latest = best.pose * latest_node_from_robot_;
+  const double dt = seconds_since_last_scan;
+  const double linear = std::min(options_.correlative.linear_window_meters, 0.1 + options_.max_speed_meters_per_second * dt);
+  const double angular = std::min(options_.correlative.angular_window_radians,
+                                  DegreesToRadians(2.0) + options_.max_turn_radians_per_second * dt);
+  if (field_particle_ != best_index || field_node_count_ != node_count_) {
+    local_map_ = OccupancyGrid(options_.resolution_meters);
+    InsertionOptions insertion = insertion_;
+    int nodes = 0;
+    for (const TrajectoryNode* n = best.node.get(); n != nullptr && nodes < options_.local_map_nodes; n = n->parent.get(), ++nodes) {
+      // Dense scans need not all their beams to draw the walls the match looks for.
+      insertion.beam_stride = std::max<int>(1, static_cast<int>(n->scan->beam_count() / 360));
+      InsertScan(*n->scan, n->pose, insertion, &local_map_);
+    }
+    field_.levels.clear();
+    field_particle_ = best_index;
+    field_node_count_ = node_count_;
+  }
+  if (field_.empty() || (field_.center_meters - latest.translation()).norm() > 0.25 * options_.correlative.field_radius_meters) {
+    field_ = correlative_.BuildField(local_map_, latest.translation());
+  }
+  // The last motion at the last speed, for a time step at most twice as long.
+  const double speed_ratio = last_motion_seconds_ > 0.0 ? std::min(2.0, dt / last_motion_seconds_) : 0.0;
+  const Rigid2 kept_speed{speed_ratio * last_motion_.x_meters, speed_ratio * last_motion_.y_meters,
+                          speed_ratio * last_motion_.theta_radians};
+  auto search = [&](double linear_window, double angular_window) {
+    const std::vector<CorrelativeResult> found =
+        correlative_.MatchCandidates(field_, prepared, latest, linear_window, angular_window, options_.prior_candidates,
+                                     kHypothesisSeparationMeters, kHypothesisSeparationRadians, parallel_, 2);
+    struct Chosen {
+      CorrelativeResult match;
+      double value;
+    } chosen{{latest, 0.0}, -1e300};
+    for (const CorrelativeResult& c : found) {
+      const Rigid2 motion = latest.inverse() * c.pose;
+      // A wheeled robot's arc of turn dtheta ends dx tan(dtheta / 2) to the side.
+      const double lateral = motion.y_meters - motion.x_meters * std::tan(motion.theta_radians / 2.0);
+      const double speed_change = (motion.translation() - kept_speed.translation()).squaredNorm() +
+                                  std::pow(NormalizeAngleRadians(motion.theta_radians - kept_speed.theta_radians), 2);
+      const double value = c.score - options_.lateral_penalty_per_square_meter * lateral * lateral -
+                           options_.constant_velocity_penalty_per_square_meter * speed_change -
+                           (found.size() > 1 ? options_.see_through_penalty * SeeThroughFraction(local_map_, prepared, c.pose) : 0.0);
+      if (value > chosen.value) chosen = {c, value};
+    }
+    return chosen;
+  };
+  auto chosen = search(linear, angular);
+  const CorrelativeResult& match = chosen.match;
+  // A best match near the edge of a window narrowed by the time since the last scan may
+  // have its true optimum outside it: stamps in real logs are not always what they say (a
+  // scan stamped 50 ms after the last but turned 28 degrees). Search the full window then.
+  const Rigid2 found = latest.inverse() * match.pose;
+  const bool at_edge = (linear < options_.correlative.linear_window_meters &&
+                        std::max(std::abs(found.x_meters), std::abs(found.y_meters)) > 0.7 * linear) ||
+                       (angular < options_.correlative.angular_window_radians &&
+                        std::abs(found.theta_radians) > 0.7 * angular);
+  // So may a match that fits clearly worse than the last scan's did.
+  const bool poor = match.score < 0.85 * last_match_score_;
+  if (at_edge || poor) {
+    const auto wide = search(options_.correlative.linear_window_meters, options_.correlative.angular_window_radians);
+    if (wide.value > chosen.value) chosen = wide;
+  }
+  last_match_score_ = chosen.match.score;
+  last_motion_ = latest.inverse() * chosen.match.pose;
+  last_motion_seconds_ = dt < 1e3 ? dt : 0.0;  // a scan out of order says nothing of speed
+  return best.pose.inverse() * chosen.match.pose;
 }
 
 void RbpfSlam::ProcessParticle(int i, const PreparedScan& prepared, const Rigid2& increment,

@@ -20,6 +20,7 @@
 #include <random>
 #include <vector>
 
+#include "mapping/common/parallel_for.h"
 #include "mapping/grid/occupancy_grid.h"
 #include "mapping/sensor/laser_scan.h"
 #include "mapping/slam/correlative_matcher.h"
@@ -27,10 +28,6 @@
 #include "mapping/slam/scan_matcher.h"
 
 namespace richmap {
-
-// Runs body(0..count-1), possibly concurrently; returns when all are done.
-using ParallelFor = std::function<void(int count, const std::function<void(int)>& body)>;
-void SequentialFor(int count, const std::function<void(int)>& body);
 
 // Effective sample size 1 / sum(w^2) of normalised weights.
 double EffectiveSampleSize(const std::vector<double>& normalized_weights);
@@ -59,6 +56,24 @@ struct SlamOptions {
   // scan in fifteen needs a metre. Bounds on how fast the robot can move:
   double max_speed_meters_per_second = 1.5;
   double max_turn_radians_per_second = DegreesToRadians(120.0);
+  // Without odometry the motion is matched against a map of the best particle's last few
+  // readings only: the older map may hold a loop not yet closed, whose misaligned walls
+  // pull the match; the particles' own matching on their whole maps closes loops.
+  int local_map_nodes = 10;
+  // A corridor gives several matches that fit nearly alike, a metre apart along it. The
+  // best few are compared by what else is known: a laser does not see through walls (the
+  // share of beams that would have is subtracted from the score, times this), and a
+  // wheeled robot does not slide sideways (the squared offset, in metres, from the arc its
+  // turn implies is subtracted, times this). Where the walls cannot tell them apart (a
+  // scan that sees only a corridor's two walls), the robot most likely kept its speed: the
+  // squared departure from the last motion, scaled to this scan's time step (radians
+  // counting as metres), is subtracted times a weight small enough that a clear fit
+  // overrides it. It is not scaled by the time step itself: logs' stamps lie (a scan
+  // stamped 50 ms after the last, turned 28 degrees).
+  int prior_candidates = 4;
+  double see_through_penalty = 1.0;
+  double lateral_penalty_per_square_meter = 0.1;
+  double constant_velocity_penalty_per_square_meter = 0.02;
   std::uint64_t seed = 1;
   MotionModelOptions motion;
   ScanMatcherOptions matcher;
@@ -136,6 +151,8 @@ class RbpfSlam {
                        const std::shared_ptr<const LaserScan>& scan,
                        const NodeReadings& readings, int node_index);
   void Resample();
+  // The motion since the latest estimate, matched on the best particle's recent map.
+  Rigid2 ScanMatchedIncrement(const PreparedScan& prepared, double seconds_since_last_scan);
 
   SlamOptions options_;
   ParallelFor parallel_;
@@ -154,9 +171,12 @@ class RbpfSlam {
   // The correlative field of the best particle's map, rebuilt when that map changes or the
   // robot nears the field's edge.
   CorrelativeField field_;
+  OccupancyGrid local_map_;
   int field_particle_ = -1;
   int field_node_count_ = -1;
   double last_match_score_ = 0.0;  // the correlative score of the previous scan (no odometry)
+  Rigid2 last_motion_;              // the motion matched for the previous scan (no odometry)
+  double last_motion_seconds_ = 0.0;
   std::mt19937_64 resample_rng_;
 };
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mapping/grid/grid_geometry.h"
+
 namespace richmap {
 
 Status ScanMatcherOptions::Validate() const {
@@ -22,6 +24,7 @@ PreparedScan ScanMatcher::Prepare(const LaserScan& scan, double resolution_meter
   const Rigid2 robot_from_laser = RobotFromLaser(scan);
   const int stride = std::max<int>(1, static_cast<int>(std::ceil(static_cast<double>(scan.beam_count()) / options_.max_beams)));
   const double before = std::sqrt(2.0) * resolution_meters;
+  prepared.laser_origin = robot_from_laser.translation();
   for (std::size_t i = 0; i < scan.beam_count(); i += stride) {
     if (!scan.HasReturn(i) || scan.range_meters[i] > options_.max_usable_range_meters) continue;
     const double r = scan.range_meters[i], a = scan.BeamAngleRadians(i);
@@ -30,6 +33,28 @@ PreparedScan ScanMatcher::Prepare(const LaserScan& scan, double resolution_meter
     prepared.before_endpoints.push_back(robot_from_laser * Eigen::Vector2d(std::max(0.0, r - before) * dir));
   }
   return prepared;
+}
+
+double SeeThroughFraction(const OccupancyGrid& grid, const PreparedScan& scan, const Rigid2& pose) {
+  constexpr double kShortOfEndpointMeters = 0.15;
+  const Eigen::Vector2d origin = pose * scan.laser_origin;
+  const Eigen::Vector2i start = grid.CellOf(origin);
+  int counted = 0, crossed = 0;
+  for (const Eigen::Vector2d& endpoint : scan.endpoints) {
+    const Eigen::Vector2d ray = pose * endpoint - origin;
+    const double range = ray.norm();
+    if (range < 2.0 * kShortOfEndpointMeters) continue;
+    bool through_wall = false;
+    ForEachCellBefore(start, grid.CellOf(origin + ray * ((range - kShortOfEndpointMeters) / range)),
+                      [&](const Eigen::Vector2i& c) {
+                        const OccupancyCell& cell = grid.Get(c);
+                        // Seen at least twice, and hit more often than not.
+                        through_wall |= cell.visits >= 2 && 2 * cell.hits > cell.visits;
+                      });
+    ++counted;
+    crossed += through_wall;
+  }
+  return counted > 0 ? static_cast<double>(crossed) / counted : 0.0;
 }
 
 MatchResult ScanMatcher::Evaluate(const OccupancyGrid& grid, const PreparedScan& scan, const Rigid2& pose) const {

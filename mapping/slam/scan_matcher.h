@@ -30,6 +30,7 @@ struct ScanMatcherOptions {
 
 // A scan's endpoints in the robot frame, with the point just short of each endpoint.
 struct PreparedScan {
+  Eigen::Vector2d laser_origin = Eigen::Vector2d::Zero();  // where the beams start, robot frame
   std::vector<Eigen::Vector2d> endpoints;
   std::vector<Eigen::Vector2d> before_endpoints;
 };
@@ -40,6 +41,13 @@ struct MatchResult {
   double log_likelihood = 0.0;  // sum of gated per-beam log-likelihoods
   int matched_beams = 0;
 };
+
+// The share of beams that, with the robot at `pose`, would have passed through a cell the
+// map holds occupied on their way to their endpoint (stopping 0.15 m short of it): a laser
+// does not see through walls, so a pose where it would have is wrong. Tells apart the places
+// a corridor's likelihood field cannot — one metre back along it, the scan still lies on
+// the walls, but its beams down the corridor now cross the wall that ends it.
+double SeeThroughFraction(const OccupancyGrid& grid, const PreparedScan& scan, const Rigid2& pose);
 
 class ScanMatcher {
  public:

@@ -63,6 +63,86 @@ TEST_CASE("CorrelativeMatcher finds a motion of 1 m and 35 degrees with no prior
   CHECK(r.pose.theta_radians == Approx(truth.theta_radians).margin(DegreesToRadians(0.6)));
 }
 
+// A 2.5 m wide corridor along x, closed at x = 6, with door niches every 4 m on its north
+// wall: seen from inside, matches a whole niche spacing apart fit nearly alike.
+LaserScan CorridorScan(const Rigid2& pose) {
+  LaserScan scan;
+  scan.angle_min_radians = -M_PI / 2;
+  scan.angle_increment_radians = M_PI / 180;
+  scan.max_range_meters = 30.0;
+  scan.range_meters.resize(181);
+  auto hit = [](const Eigen::Vector2d& o, const Eigen::Vector2d& d, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const Eigen::Vector2d e = b - a;
+    const double den = d.x() * e.y() - d.y() * e.x();
+    if (std::abs(den) < 1e-12) return 1e9;
+    const Eigen::Vector2d w = a - o;
+    const double t = (w.x() * e.y() - w.y() * e.x()) / den, u = (w.x() * d.y() - w.y() * d.x()) / den;
+    return (t > 0 && u >= 0 && u <= 1) ? t : 1e9;
+  };
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> walls = {{{-30, -1.25}, {6, -1.25}}, {{6, -1.25}, {6, 1.25}}};
+  for (double x = -30; x < 6; x += 4) {
+    walls.push_back({{x, 1.25}, {x + 3, 1.25}});      // wall
+    walls.push_back({{x + 3, 1.25}, {x + 3, 1.75}});  // niche
+    walls.push_back({{x + 3, 1.75}, {x + 4, 1.75}});
+    walls.push_back({{x + 4, 1.75}, {x + 4, 1.25}});
+  }
+  for (int i = 0; i < 181; ++i) {
+    const double a = pose.theta_radians + scan.BeamAngleRadians(i);
+    const Eigen::Vector2d d(std::cos(a), std::sin(a));
+    double best = 1e9;
+    for (const auto& [p, q] : walls) best = std::min(best, hit(pose.translation(), d, p, q));
+    scan.range_meters[i] = static_cast<float>(std::min(best, 29.0));
+  }
+  return scan;
+}
+
+TEST_CASE("CorrelativeMatcher lists distinct hypotheses best first, and a split search finds the same best", "[mapping][slam]") {
+  OccupancyGrid grid(0.05);
+  for (double x : {-4.0, -3.0, -2.0}) InsertScan(CorridorScan(Rigid2{x, 0, 0}), Rigid2{x, 0, 0}, {}, &grid);
+  const ScanMatcher matcher{ScanMatcherOptions{}};
+  const CorrelativeMatcher correlative{CorrelativeMatcherOptions{}};
+  const PreparedScan scan = matcher.Prepare(CorridorScan(Rigid2{-1, 0, 0}), 0.05);
+  const Rigid2 prior{-2, 0, 0};
+  const CorrelativeField field = correlative.BuildField(grid, prior.translation());
+  const double separation_meters = 0.25, separation_radians = DegreesToRadians(8.0);
+  const auto candidates = correlative.MatchCandidates(field, scan, prior, 1.3, DegreesToRadians(40.0), 4,
+                                                      separation_meters, separation_radians);
+  REQUIRE(candidates.size() == 4);
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    if (i > 0) CHECK(candidates[i].score <= candidates[i - 1].score);
+    for (std::size_t j = 0; j < i; ++j) {
+      const bool apart = (candidates[i].pose.translation() - candidates[j].pose.translation()).norm() >= separation_meters ||
+                         std::abs(candidates[i].pose.theta_radians - candidates[j].pose.theta_radians) >= separation_radians;
+      CHECK(apart);
+    }
+  }
+  // The best is the single-hypothesis search's, and the true pose.
+  const CorrelativeResult single = correlative.Match(field, scan, prior, 1.3, DegreesToRadians(40.0));
+  CHECK(single.score == Approx(candidates[0].score));
+  CHECK(candidates[0].pose.x_meters == Approx(-1.0).margin(0.06));
+  CHECK(candidates[0].pose.y_meters == Approx(0.0).margin(0.06));
+  // Splitting the angles among three searches changes nothing about the best.
+  const auto split = correlative.MatchCandidates(field, scan, prior, 1.3, DegreesToRadians(40.0), 4, separation_meters,
+                                                 separation_radians, SequentialFor, 3);
+  REQUIRE_FALSE(split.empty());
+  CHECK(split[0].score == Approx(candidates[0].score));
+  CHECK(split[0].pose.x_meters == Approx(candidates[0].pose.x_meters));
+  CHECK(split[0].pose.theta_radians == Approx(candidates[0].pose.theta_radians));
+}
+
+TEST_CASE("SeeThroughFraction is zero where a scan was taken and counts the beams that would pass a wall", "[mapping][slam]") {
+  OccupancyGrid grid(0.05);
+  for (int k = 0; k < 3; ++k) InsertScan(CorridorScan(Rigid2{2, 0, 0}), Rigid2{2, 0, 0}, {}, &grid);
+  const ScanMatcher matcher{ScanMatcherOptions{}};
+  // Taken 3 m from the end wall; placed 1 m nearer it, the beams down the corridor end 1 m
+  // past the wall. Placed 1 m farther, they stop short of it: nothing seen through.
+  const PreparedScan scan = matcher.Prepare(CorridorScan(Rigid2{3, 0, 0}), 0.05);
+  CHECK(SeeThroughFraction(grid, scan, Rigid2{3, 0, 0}) == Approx(0.0).margin(0.02));
+  CHECK(SeeThroughFraction(grid, scan, Rigid2{4, 0, 0}) > 0.1);
+  CHECK(SeeThroughFraction(grid, scan, Rigid2{2, 0, 0}) < 0.05);
+  CHECK(SeeThroughFraction(OccupancyGrid(0.05), scan, Rigid2{4, 0, 0}) == 0.0);  // nothing mapped, nothing crossed
+}
+
 TEST_CASE("Resampling keeps weights normalised and draws in proportion to them", "[mapping][slam]") {
   CHECK(EffectiveSampleSize({0.25, 0.25, 0.25, 0.25}) == Approx(4.0));
   CHECK(EffectiveSampleSize({1.0, 0.0, 0.0, 0.0}) == Approx(1.0));
