@@ -24,7 +24,7 @@ Status SlamOptions::Validate() const {
   if (local_map_nodes < 1 || local_map_nodes > 1000) return Status::Error("slam.local_map_nodes: must be 1..1000");
   if (prior_candidates < 1 || prior_candidates > 16) return Status::Error("slam.prior_candidates: must be 1..16");
   if (!(see_through_penalty >= 0.0) || !(lateral_penalty_per_square_meter >= 0.0) ||
-      !(constant_velocity_penalty_per_square_meter >= 0.0)) {
+      !(constant_velocity_penalty_per_square_meter >= 0.0) || !(narrow_window_velocity_penalty_per_square_meter >= 0.0)) {
     return Status::Error("slam.see_through_penalty/lateral_penalty_per_square_meter/constant_velocity_penalty_per_square_meter: must be >= 0");
   }
   for (const Status& s : {motion.Validate(), matcher.Validate(), correlative.Validate()}) {
@@ -170,24 +170,42 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
   const double speed_ratio = last_motion_seconds_ > 0.0 ? std::min(2.0, dt / last_motion_seconds_) : 0.0;
   const Rigid2 kept_speed{speed_ratio * last_motion_.x_meters, speed_ratio * last_motion_.y_meters,
                           speed_ratio * last_motion_.theta_radians};
+  // A window narrowed by a short time step is centred where the robot would be at the speed
+  // its last two trajectory nodes show: a 40 Hz scan moves a fraction of a cell, and along a
+  // featureless corridor the search cannot say by how much. There a departure from that
+  // speed costs much more: in tens of milliseconds a robot cannot change it by much.
+  Rigid2 node_speed_prediction;
+  if (const TrajectoryNode* node = best.node.get(); node != nullptr && node->parent != nullptr) {
+    const double node_seconds = node->stamp_seconds - node->parent->stamp_seconds;
+    if (node_seconds > 0.0) {
+      const Rigid2 motion = node->parent->pose.inverse() * node->pose;
+      const double ratio = std::min(1.0, dt / node_seconds);
+      node_speed_prediction = Rigid2{ratio * motion.x_meters, ratio * motion.y_meters, ratio * motion.theta_radians};
+    }
+  }
   auto search = [&](double linear_window, double angular_window) {
+    const bool narrow = linear_window < options_.correlative.linear_window_meters;
+    const Rigid2 center = narrow ? latest * node_speed_prediction : latest;
+    const Rigid2 expected = narrow ? center : latest * kept_speed;
+    const double speed_weight = narrow ? options_.narrow_window_velocity_penalty_per_square_meter
+                                       : options_.constant_velocity_penalty_per_square_meter;
     const std::vector<CorrelativeResult> found =
-        correlative_.MatchCandidates(field_, prepared, latest, linear_window, angular_window, options_.prior_candidates,
+        correlative_.MatchCandidates(field_, prepared, center, linear_window, angular_window, options_.prior_candidates,
                                      kHypothesisSeparationMeters, kHypothesisSeparationRadians, parallel_, 2);
     struct Chosen {
       CorrelativeResult match;
       double value;
-    } chosen{{latest, 0.0}, -1e300};
+      Rigid2 center;
+    } chosen{{center, 0.0}, -1e300, center};
     for (const CorrelativeResult& c : found) {
       const Rigid2 motion = latest.inverse() * c.pose;
       // A wheeled robot's arc of turn dtheta ends dx tan(dtheta / 2) to the side.
       const double lateral = motion.y_meters - motion.x_meters * std::tan(motion.theta_radians / 2.0);
-      const double speed_change = (motion.translation() - kept_speed.translation()).squaredNorm() +
-                                  std::pow(NormalizeAngleRadians(motion.theta_radians - kept_speed.theta_radians), 2);
-      const double value = c.score - options_.lateral_penalty_per_square_meter * lateral * lateral -
-                           options_.constant_velocity_penalty_per_square_meter * speed_change -
+      const Rigid2 departure = expected.inverse() * c.pose;
+      const double speed_change = departure.translation().squaredNorm() + departure.theta_radians * departure.theta_radians;
+      const double value = c.score - options_.lateral_penalty_per_square_meter * lateral * lateral - speed_weight * speed_change -
                            (found.size() > 1 ? options_.see_through_penalty * SeeThroughFraction(local_map_, prepared, c.pose) : 0.0);
-      if (value > chosen.value) chosen = {c, value};
+      if (value > chosen.value) chosen = {c, value, center};
     }
     return chosen;
   };
@@ -196,7 +214,7 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
   // A best match near the edge of a window narrowed by the time since the last scan may
   // have its true optimum outside it: stamps in real logs are not always what they say (a
   // scan stamped 50 ms after the last but turned 28 degrees). Search the full window then.
-  const Rigid2 found = latest.inverse() * match.pose;
+  const Rigid2 found = chosen.center.inverse() * match.pose;
   const bool at_edge = (linear < options_.correlative.linear_window_meters &&
                         std::max(std::abs(found.x_meters), std::abs(found.y_meters)) > 0.7 * linear) ||
                        (angular < options_.correlative.angular_window_radians &&

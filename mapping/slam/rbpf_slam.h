@@ -74,6 +74,7 @@ struct SlamOptions {
   double see_through_penalty = 1.0;
   double lateral_penalty_per_square_meter = 0.1;
   double constant_velocity_penalty_per_square_meter = 0.02;
+  double narrow_window_velocity_penalty_per_square_meter = 4.0;  // scans a fraction of a second apart
   std::uint64_t seed = 1;
   MotionModelOptions motion;
   ScanMatcherOptions matcher;
