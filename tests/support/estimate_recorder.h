@@ -3,6 +3,8 @@
 // and scores the estimate as the final best trajectory has it (a scan's pose is its node's
 // final pose composed with the motion since), aligned to the truth.
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "mapping/evaluation/trajectory_metrics.h"
@@ -28,6 +30,29 @@ class EstimateRecorder {
   }
 
   AbsoluteResult Absolute(const RbpfSlam& slam) const { return EvaluateAbsolute(Estimate(slam), truth_, 1e-6); }
+
+  // The estimate against the truth in the frame of the first pose, where both start at the
+  // origin, without alignment: the error along each axis of that frame, as the robot
+  // started out (for a corridor it drives along, x is its length and y its width).
+  struct AxisErrors {
+    double max_along_meters = 0.0;
+    double max_across_meters = 0.0;
+    double max_heading_degrees = 0.0;
+  };
+  AxisErrors FromStart(const RbpfSlam& slam) const {
+    AxisErrors errors;
+    const std::vector<StampedPose> estimate = Estimate(slam);
+    if (estimate.empty()) return errors;
+    const Rigid2 start_truth = truth_.front().pose.inverse(), start_estimate = estimate.front().pose.inverse();
+    for (std::size_t i = 0; i < estimate.size(); ++i) {
+      const Rigid2 t = start_truth * truth_[i].pose, e = start_estimate * estimate[i].pose;
+      errors.max_along_meters = std::max(errors.max_along_meters, std::abs(e.x_meters - t.x_meters));
+      errors.max_across_meters = std::max(errors.max_across_meters, std::abs(e.y_meters - t.y_meters));
+      errors.max_heading_degrees = std::max(
+          errors.max_heading_degrees, std::abs(RadiansToDegrees(NormalizeAngleRadians(e.theta_radians - t.theta_radians))));
+    }
+    return errors;
+  }
 
  private:
   std::vector<StampedPose> truth_;

@@ -1,5 +1,7 @@
 // Integration: the simulator's log through the SLAM filter, scored against ground truth.
 
+#include <string>
+
 #include <catch2/catch.hpp>
 
 #include "drivers/simulator/simulator.h"
@@ -12,14 +14,15 @@ namespace {
 
 struct Run {
   AbsoluteResult absolute;
+  testing::EstimateRecorder::AxisErrors from_start;
   double wall_agreement = 0.0;  // share of true wall cells within one cell of a mapped wall
 };
 
-Run MapWarehouse(bool with_odometry, double seconds) {
+Run MapWorld(const std::string& world, bool with_odometry, double seconds) {
   sim::SimulatorOptions sim_options;
   sim_options.thermal.enabled = sim_options.camera.enabled = false;
   sim_options.odometry.enabled = with_odometry;
-  sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), sim_options, 5);
+  sim::Simulator simulator(*sim::LoadBuiltinWorld(world), sim_options, 5);
   SlamOptions options;
   options.particles = 8;
   options.use_odometry = with_odometry;
@@ -37,6 +40,7 @@ Run MapWarehouse(bool with_odometry, double seconds) {
   }
   Run run;
   run.absolute = recorder.Absolute(slam);
+  run.from_start = recorder.FromStart(slam);
 
   // Map agreement, in the estimate's frame aligned to the truth.
   const sim::TrueOccupancyGrid true_grid = simulator.TrueOccupancy(0.05);
@@ -65,21 +69,44 @@ Run MapWarehouse(bool with_odometry, double seconds) {
 }
 
 TEST_CASE("SLAM with odometry maps the simulated warehouse to centimetres", "[mapping][slam][integration]") {
-  const Run run = MapWarehouse(/*with_odometry=*/true, 120.0);
+  const Run run = MapWorld("warehouse", /*with_odometry=*/true, 120.0);
   INFO("ATE RMSE " << run.absolute.rmse_meters << " m, agreement " << run.wall_agreement);
   CHECK(run.absolute.matched > 400);
-  CHECK(run.absolute.rmse_meters < 0.03);  // measured 0.015
+  CHECK(run.absolute.rmse_meters < 0.03);  // measured 0.017
   CHECK(run.absolute.rotation_degrees.mean < 0.3);
-  CHECK(run.wall_agreement > 0.98);  // measured 0.994
+  CHECK(run.wall_agreement > 0.98);  // measured 0.992
 }
 
 TEST_CASE("SLAM without odometry maps the simulated warehouse from the laser alone", "[mapping][slam][integration]") {
-  const Run run = MapWarehouse(/*with_odometry=*/false, 120.0);
+  const Run run = MapWorld("warehouse", /*with_odometry=*/false, 120.0);
   INFO("ATE RMSE " << run.absolute.rmse_meters << " m, agreement " << run.wall_agreement);
   CHECK(run.absolute.matched > 400);
   CHECK(run.absolute.rmse_meters < 0.04);  // measured 0.021
   CHECK(run.absolute.rotation_degrees.mean < 0.3);
-  CHECK(run.wall_agreement > 0.98);  // measured 0.994
+  CHECK(run.wall_agreement > 0.98);  // measured 0.991
+}
+
+TEST_CASE("SLAM with odometry maps the simulated corridor", "[mapping][slam][integration]") {
+  const Run run = MapWorld("corridor", /*with_odometry=*/true, 120.0);
+  INFO("ATE RMSE " << run.absolute.rmse_meters << " m, agreement " << run.wall_agreement << ", along "
+                   << run.from_start.max_along_meters << " m, across " << run.from_start.max_across_meters << " m, heading "
+                   << run.from_start.max_heading_degrees << " deg");
+  CHECK(run.absolute.matched > 400);
+  CHECK(run.absolute.rmse_meters < 0.1);  // measured 0.061
+  CHECK(run.wall_agreement > 0.95);  // measured 0.973
+}
+
+TEST_CASE("Without odometry the corridor's width and heading hold though its length cannot be seen", "[mapping][slam][integration]") {
+  // For its first 8 m the only feature along the corridor is a niche 0.15 m deep that 4 of
+  // the 1081 beams see: nothing tells the laser how far the robot went, and the estimate
+  // falls behind (docs/benchmarks.md). What the walls do fix — the distance to them and
+  // the direction of the corridor — must hold.
+  const Run run = MapWorld("corridor", /*with_odometry=*/false, 120.0);
+  INFO("ATE RMSE " << run.absolute.rmse_meters << " m, along " << run.from_start.max_along_meters << " m, across "
+                   << run.from_start.max_across_meters << " m, heading " << run.from_start.max_heading_degrees << " deg");
+  CHECK(run.absolute.matched > 400);
+  CHECK(run.from_start.max_across_meters < 0.15);  // measured 0.065
+  CHECK(run.from_start.max_heading_degrees < 2.5);  // measured 1.0
 }
 
 }  // namespace
