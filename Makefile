@@ -36,6 +36,7 @@ test: deps
 bench: build
 	$(BUILD_DIR)/bench/simulator_bench
 	$(BUILD_DIR)/bench/carmen_bench
+	$(BUILD_DIR)/bench/slam_memory_bench 30 1
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -210,4 +210,23 @@ std::vector<CorrelativeResult> CorrelativeMatcher::MatchCandidates(const Correla
   return results;
 }
 
+ChosenHypothesis ChooseHypothesis(const std::vector<CorrelativeResult>& candidates, const OccupancyGrid& local_map,
+                                  const PreparedScan& scan, const Rigid2& latest, const Rigid2& expected,
+                                  const HypothesisPenalties& penalties) {
+  ChosenHypothesis chosen;
+  for (const CorrelativeResult& c : candidates) {
+    const Rigid2 motion = latest.inverse() * c.pose;
+    // A wheeled robot's arc of turn dtheta ends dx tan(dtheta / 2) to the side.
+    const double lateral = motion.y_meters - motion.x_meters * std::tan(motion.theta_radians / 2.0);
+    const Rigid2 departure = expected.inverse() * c.pose;
+    const double speed_change = departure.translation().squaredNorm() + departure.theta_radians * departure.theta_radians;
+    // A lone hypothesis needs no ray casting: nothing to compare it with.
+    const double see_through = candidates.size() > 1 ? SeeThroughFraction(local_map, scan, c.pose) : 0.0;
+    const double value = c.score - penalties.lateral_per_square_meter * lateral * lateral -
+                         penalties.speed_per_square_meter * speed_change - penalties.see_through * see_through;
+    if (value > chosen.value) chosen = {c, value};
+  }
+  return chosen;
+}
+
 }  // namespace richmap

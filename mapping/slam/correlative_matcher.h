@@ -76,4 +76,20 @@ class CorrelativeMatcher {
   CorrelativeMatcherOptions options_;
 };
 
+// Without odometry, which of a scan's hypotheses is the motion: the highest fit less what is
+// implausible (see SlamOptions). `latest` is the pose of the scan before, `expected` where
+// the robot would be had it kept its speed.
+struct HypothesisPenalties {
+  double see_through = 1.0;            // times the share of beams that would pass a mapped wall
+  double lateral_per_square_meter = 0.1;  // times the squared slip off the arc of the turn
+  double speed_per_square_meter = 0.02;   // times the squared departure from `expected`
+};
+struct ChosenHypothesis {
+  CorrelativeResult match;
+  double value = -1e300;
+};
+ChosenHypothesis ChooseHypothesis(const std::vector<CorrelativeResult>& candidates, const OccupancyGrid& local_map,
+                                  const PreparedScan& scan, const Rigid2& latest, const Rigid2& expected,
+                                  const HypothesisPenalties& penalties);
+
 }  // namespace richmap

@@ -192,29 +192,18 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
     const std::vector<CorrelativeResult> found =
         correlative_.MatchCandidates(field_, prepared, center, linear_window, angular_window, options_.prior_candidates,
                                      kHypothesisSeparationMeters, kHypothesisSeparationRadians, parallel_, 2);
-    struct Chosen {
-      CorrelativeResult match;
-      double value;
-      Rigid2 center;
-    } chosen{{center, 0.0}, -1e300, center};
-    for (const CorrelativeResult& c : found) {
-      const Rigid2 motion = latest.inverse() * c.pose;
-      // A wheeled robot's arc of turn dtheta ends dx tan(dtheta / 2) to the side.
-      const double lateral = motion.y_meters - motion.x_meters * std::tan(motion.theta_radians / 2.0);
-      const Rigid2 departure = expected.inverse() * c.pose;
-      const double speed_change = departure.translation().squaredNorm() + departure.theta_radians * departure.theta_radians;
-      const double value = c.score - options_.lateral_penalty_per_square_meter * lateral * lateral - speed_weight * speed_change -
-                           (found.size() > 1 ? options_.see_through_penalty * SeeThroughFraction(local_map_, prepared, c.pose) : 0.0);
-      if (value > chosen.value) chosen = {c, value, center};
-    }
-    return chosen;
+    const HypothesisPenalties penalties{options_.see_through_penalty, options_.lateral_penalty_per_square_meter,
+                                        speed_weight};
+    ChosenHypothesis chosen = ChooseHypothesis(found, local_map_, prepared, latest, expected, penalties);
+    if (found.empty()) chosen.match = {center, 0.0};  // nothing in the field: keep the prediction
+    return std::make_pair(chosen, center);
   };
-  auto chosen = search(linear, angular);
+  auto [chosen, center] = search(linear, angular);
   const CorrelativeResult& match = chosen.match;
   // A best match near the edge of a window narrowed by the time since the last scan may
   // have its true optimum outside it: stamps in real logs are not always what they say (a
   // scan stamped 50 ms after the last but turned 28 degrees). Search the full window then.
-  const Rigid2 found = chosen.center.inverse() * match.pose;
+  const Rigid2 found = center.inverse() * match.pose;
   const bool at_edge = (linear < options_.correlative.linear_window_meters &&
                         std::max(std::abs(found.x_meters), std::abs(found.y_meters)) > 0.7 * linear) ||
                        (angular < options_.correlative.angular_window_radians &&
@@ -222,7 +211,8 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
   // So may a match that fits clearly worse than the last scan's did.
   const bool poor = match.score < 0.85 * last_match_score_;
   if (at_edge || poor) {
-    const auto wide = search(options_.correlative.linear_window_meters, options_.correlative.angular_window_radians);
+    const ChosenHypothesis wide =
+        search(options_.correlative.linear_window_meters, options_.correlative.angular_window_radians).first;
     if (wide.value > chosen.value) chosen = wide;
   }
   last_match_score_ = chosen.match.score;

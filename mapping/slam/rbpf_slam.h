@@ -4,7 +4,9 @@
 // 23(1), 2007). Each particle carries a pose, a weight, its trajectory and its own
 // occupancy grid (tiles shared copy-on-write). Per processed reading:
 //   1. motion prior: odometry increment, or — without odometry — the increment a
-//      correlative scan-to-map search finds on the best particle's map;
+//      correlative search finds on a map of the best particle's last few readings: its best
+//      few distinct hypotheses, chosen by fit less what is implausible (seeing through a
+//      wall, sliding sideways, a sudden change of speed);
 //   2. per particle: draw from the motion model, hill-climb the scan onto the particle's map;
 //   3. improved proposal: evaluate K poses around the match, fit a Gaussian to
 //      p(z | m, x) p(x | x', u), draw the new pose from it, multiply the weight by the

@@ -130,6 +130,27 @@ TEST_CASE("CorrelativeMatcher lists distinct hypotheses best first, and a split 
   CHECK(split[0].pose.theta_radians == Approx(candidates[0].pose.theta_radians));
 }
 
+TEST_CASE("ChooseHypothesis weighs fit against slipping sideways and changing speed", "[mapping][slam]") {
+  const OccupancyGrid empty(0.05);
+  const PreparedScan scan;
+  const Rigid2 latest{2, 1, 0};
+  const CorrelativeResult sideways{latest * Rigid2{0, 1.0, 0}, 0.90}, ahead{latest * Rigid2{1.0, 0, 0}, 0.85};
+  HypothesisPenalties penalties{1.0, 0.1, 0.0};
+  // A metre sideways costs 0.1: the straight metre ahead wins though it fits 5 % worse.
+  ChosenHypothesis chosen = ChooseHypothesis({sideways, ahead}, empty, scan, latest, latest, penalties);
+  CHECK(chosen.match.pose.x_meters == Approx(3.0));
+  CHECK(chosen.value == Approx(0.85));
+  // Without the slip term the better fit wins.
+  penalties.lateral_per_square_meter = 0.0;
+  CHECK(ChooseHypothesis({sideways, ahead}, empty, scan, latest, latest, penalties).match.pose.y_meters == Approx(2.0));
+  // Two that fit alike, one where the robot's last speed would have taken it.
+  const CorrelativeResult back{latest * Rigid2{-0.7, 0, 0}, 0.86};
+  penalties.speed_per_square_meter = 0.02;
+  chosen = ChooseHypothesis({back, ahead}, empty, scan, latest, latest * Rigid2{1.0, 0, 0}, penalties);
+  CHECK(chosen.match.pose.x_meters == Approx(3.0));
+  CHECK(ChooseHypothesis({}, empty, scan, latest, latest, penalties).value < -1e299);  // nothing to choose
+}
+
 TEST_CASE("SeeThroughFraction is zero where a scan was taken and counts the beams that would pass a wall", "[mapping][slam]") {
   OccupancyGrid grid(0.05);
   for (int k = 0; k < 3; ++k) InsertScan(CorridorScan(Rigid2{2, 0, 0}), Rigid2{2, 0, 0}, {}, &grid);
