@@ -99,7 +99,8 @@ MatchResult ScanMatcher::Evaluate(const OccupancyGrid& grid, const PreparedScan&
       }
     }
     if (found) {
-      result.score += std::exp(-best * score_scale);
+      // Single precision: the score only ranks poses, and expf is twice as fast.
+      result.score += std::exp(static_cast<float>(-best * score_scale));
       ++result.matched_beams;
     }
     result.log_likelihood -= best * likelihood_scale;
