@@ -166,27 +166,24 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
   if (field_.empty() || (field_.center_meters - latest.translation()).norm() > 0.25 * options_.correlative.field_radius_meters) {
     field_ = correlative_.BuildField(local_map_, latest.translation());
   }
-  // The last motion at the last speed, for a time step at most twice as long.
-  const double speed_ratio = last_motion_seconds_ > 0.0 ? std::min(2.0, dt / last_motion_seconds_) : 0.0;
-  const Rigid2 kept_speed{speed_ratio * last_motion_.x_meters, speed_ratio * last_motion_.y_meters,
-                          speed_ratio * last_motion_.theta_radians};
-  // A window narrowed by a short time step is centred where the robot would be at the speed
-  // its last two trajectory nodes show: a 40 Hz scan moves a fraction of a cell, and along a
-  // featureless corridor the search cannot say by how much. There a departure from that
-  // speed costs much more: in tens of milliseconds a robot cannot change it by much.
-  Rigid2 node_speed_prediction;
+  // Where the robot would be had it kept the speed its last two trajectory nodes show, for a
+  // time step at most twice theirs. A window narrowed by a short time step is centred there:
+  // a 40 Hz scan moves a fraction of a cell, and along a featureless corridor the search
+  // cannot say by how much. There a departure from that speed also costs much more: in tens
+  // of milliseconds a robot cannot change it by much.
+  Rigid2 kept_speed;
   if (const TrajectoryNode* node = best.node.get(); node != nullptr && node->parent != nullptr) {
     const double node_seconds = node->stamp_seconds - node->parent->stamp_seconds;
-    if (node_seconds > 0.0) {
+    if (node_seconds > 0.0 && dt < 1e3) {
       const Rigid2 motion = node->parent->pose.inverse() * node->pose;
-      const double ratio = std::min(1.0, dt / node_seconds);
-      node_speed_prediction = Rigid2{ratio * motion.x_meters, ratio * motion.y_meters, ratio * motion.theta_radians};
+      const double ratio = std::min(2.0, dt / node_seconds);
+      kept_speed = Rigid2{ratio * motion.x_meters, ratio * motion.y_meters, ratio * motion.theta_radians};
     }
   }
   auto search = [&](double linear_window, double angular_window) {
     const bool narrow = linear_window < options_.correlative.linear_window_meters;
-    const Rigid2 center = narrow ? latest * node_speed_prediction : latest;
-    const Rigid2 expected = narrow ? center : latest * kept_speed;
+    const Rigid2 center = narrow ? latest * kept_speed : latest;
+    const Rigid2 expected = latest * kept_speed;
     const double speed_weight = narrow ? options_.narrow_window_velocity_penalty_per_square_meter
                                        : options_.constant_velocity_penalty_per_square_meter;
     const std::vector<CorrelativeResult> found =
@@ -216,8 +213,6 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
     if (wide.value > chosen.value) chosen = wide;
   }
   last_match_score_ = chosen.match.score;
-  last_motion_ = latest.inverse() * chosen.match.pose;
-  last_motion_seconds_ = dt < 1e3 ? dt : 0.0;  // a scan out of order says nothing of speed
   return best.pose.inverse() * chosen.match.pose;
 }
 

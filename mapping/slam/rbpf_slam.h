@@ -178,8 +178,6 @@ class RbpfSlam {
   int field_particle_ = -1;
   int field_node_count_ = -1;
   double last_match_score_ = 0.0;  // the correlative score of the previous scan (no odometry)
-  Rigid2 last_motion_;              // the motion matched for the previous scan (no odometry)
-  double last_motion_seconds_ = 0.0;
   std::mt19937_64 resample_rng_;
 };
 
