@@ -68,10 +68,11 @@ struct SlamOptions {
   // wheeled robot does not slide sideways (the squared offset, in metres, from the arc its
   // turn implies is subtracted, times this). Where the walls cannot tell them apart (a
   // scan that sees only a corridor's two walls), the robot most likely kept its speed: the
-  // squared departure from the last motion, scaled to this scan's time step (radians
-  // counting as metres), is subtracted times a weight small enough that a clear fit
-  // overrides it. It is not scaled by the time step itself: logs' stamps lie (a scan
-  // stamped 50 ms after the last, turned 28 degrees).
+  // squared departure from where the speed of the last two trajectory nodes would have taken
+  // it (radians counting as metres) is subtracted times a weight small enough that a clear
+  // fit overrides it. The weight does not shrink with the time step, since logs' stamps lie
+  // (a scan stamped 50 ms after the last, turned 28 degrees); only a window narrowed by a
+  // short step, around that prediction, uses the larger weight below.
   int prior_candidates = 4;
   double see_through_penalty = 1.0;
   double lateral_penalty_per_square_meter = 0.1;
