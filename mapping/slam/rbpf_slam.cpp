@@ -21,6 +21,10 @@ Status SlamOptions::Validate() const {
   if (!(resample_threshold > 0.0 && resample_threshold <= 1.0)) return Status::Error("slam.resample_threshold: must be in (0, 1]");
   if (!(max_usable_range_meters > 0.5)) return Status::Error("slam.max_usable_range_meters: must be > 0.5");
   if (!(likelihood_gain >= 1.0)) return Status::Error("slam.likelihood_gain: must be >= 1");
+  if (!(extended_linear_window_meters >= correlative.linear_window_meters && extended_linear_window_meters <= 5.0) ||
+      !(extended_angular_window_radians >= correlative.angular_window_radians && extended_angular_window_radians <= M_PI)) {
+    return Status::Error("slam.extended_*_window: must be at least the correlative window, at most 5 m and pi");
+  }
   if (local_map_nodes < 1 || local_map_nodes > 1000) return Status::Error("slam.local_map_nodes: must be 1..1000");
   if (prior_candidates < 1 || prior_candidates > 16) return Status::Error("slam.prior_candidates: must be 1..16");
   if (!(see_through_penalty >= 0.0) || !(lateral_penalty_per_square_meter >= 0.0) ||
@@ -211,6 +215,16 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
     const ChosenHypothesis wide =
         search(options_.correlative.linear_window_meters, options_.correlative.angular_window_radians).first;
     if (wide.value > chosen.value) chosen = wide;
+  }
+  // Logs that kept one scan a second turn past the full window (CSAIL: 78 degrees between
+  // two scans). A match turned to that window's very edge, or still fitting clearly worse
+  // than the last scan's, is searched again over the extended one.
+  const Rigid2 chosen_motion = latest.inverse() * chosen.match.pose;
+  if (std::abs(chosen_motion.theta_radians) > 0.9 * options_.correlative.angular_window_radians ||
+      chosen.match.score < 0.85 * last_match_score_) {
+    const ChosenHypothesis extended =
+        search(options_.extended_linear_window_meters, options_.extended_angular_window_radians).first;
+    if (extended.value > chosen.value) chosen = extended;
   }
   last_match_score_ = chosen.match.score;
   return best.pose.inverse() * chosen.match.pose;

@@ -58,6 +58,10 @@ struct SlamOptions {
   // scan in fifteen needs a metre. Bounds on how fast the robot can move:
   double max_speed_meters_per_second = 1.5;
   double max_turn_radians_per_second = DegreesToRadians(120.0);
+  // A match turned to the edge of the full window, or still fitting poorly, is searched
+  // again over this one: some logs keep scans a metre and a half and 80 degrees apart.
+  double extended_linear_window_meters = 1.8;
+  double extended_angular_window_radians = DegreesToRadians(100.0);
   // Without odometry the motion is matched against a map of the best particle's last few
   // readings only: the older map may hold a loop not yet closed, whose misaligned walls
   // pull the match; the particles' own matching on their whole maps closes loops.

@@ -228,7 +228,7 @@ TEST_CASE("A reading is processed only after 0.25 m or 10 degrees of motion", "[
   CHECK(*slam.AddScan(RoomScan(Rigid2{0.3, 0, 0.5}), Rigid2{0.3, 0, 0.5}));
 }
 
-TEST_CASE("Without odometry the motion is found even when stamps understate it", "[mapping][slam]") {
+TEST_CASE("Without odometry the motion is found even when stamps understate it, or it turns past the window", "[mapping][slam]") {
   SlamOptions options;
   options.particles = 4;
   options.use_odometry = false;
@@ -255,6 +255,13 @@ TEST_CASE("Without odometry the motion is found even when stamps understate it",
   const Rigid2 turned{0.6, 0.2, DegreesToRadians(45.0)};
   REQUIRE(slam.AddScan(scan_at(9.9, turned), std::nullopt).ok());
   std::tie(metres, radians) = error(slam, turned);
+  CHECK(metres < 0.05);
+  CHECK(radians < DegreesToRadians(1.0));
+  // A second later and turned 70 degrees, past the 40 degree window (CSAIL keeps such scans):
+  // the match at that window's edge is searched again over the extended one.
+  const Rigid2 far_turn{0.8, 0.1, DegreesToRadians(115.0)};
+  REQUIRE(slam.AddScan(scan_at(10.9, far_turn), std::nullopt).ok());
+  std::tie(metres, radians) = error(slam, far_turn);
   CHECK(metres < 0.05);
   CHECK(radians < DegreesToRadians(1.0));
 }
