@@ -68,8 +68,8 @@ int main(int argc, char** argv) {
     const PreparedScan prepared = matcher.Prepare(scans[i], defaults.resolution_meters);
     const CorrelativeField field = correlative.BuildField(local_map, latest.translation());
     const auto found = correlative.MatchCandidates(field, prepared, latest, defaults.correlative.linear_window_meters,
-                                                   defaults.correlative.angular_window_radians, candidates, 0.25,
-                                                   DegreesToRadians(8.0));
+                                                   defaults.correlative.angular_window_radians, candidates,
+                                                   defaults.prior_separation_meters, defaults.prior_separation_radians);
     const ChosenHypothesis chosen = ChooseHypothesis(found, local_map, prepared, latest, expected, penalties);
     estimate[i] = matcher.Optimize(local_map, prepared, found.empty() ? latest : chosen.match.pose).pose;
     const Rigid2 truth = reference(i - 1).inverse() * reference(i);

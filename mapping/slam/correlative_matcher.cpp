@@ -145,6 +145,8 @@ std::vector<CorrelativeResult> CorrelativeMatcher::MatchCandidates(const Correla
            std::abs(angles[x.angle] - angles[y.angle]) < separation_radians;
   };
   auto by_bound_descending = [](const Candidate& x, const Candidate& y) { return x.bound > y.bound; };
+  // Ascending, so that the most promising block sits at the back of the stack.
+  auto by_bound_ascending = [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; };
   // Adds a leaf to a best-first list in which no two are the same hypothesis.
   auto offer = [&](std::vector<Candidate>* top, const Candidate& c) {
     for (const Candidate& t : *top) {
@@ -170,7 +172,7 @@ std::vector<CorrelativeResult> CorrelativeMatcher::MatchCandidates(const Correla
         }
       }
     }
-    std::sort(stack.begin(), stack.end(), [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; });
+    std::sort(stack.begin(), stack.end(), by_bound_ascending);
     std::vector<Candidate>& top = found[task];
     auto threshold = [&] { return static_cast<int>(top.size()) < max_candidates ? -1e300 : top.back().bound; };
     while (!stack.empty()) {
@@ -190,7 +192,7 @@ std::vector<CorrelativeResult> CorrelativeMatcher::MatchCandidates(const Correla
           children.push_back({c.angle, tx, ty, c.depth - 1, Sum(levels[c.depth - 1], rotated[c.angle], tx, ty)});
         }
       }
-      std::sort(children.begin(), children.end(), [](const Candidate& x, const Candidate& y) { return x.bound < y.bound; });
+      std::sort(children.begin(), children.end(), by_bound_ascending);
       const double t = threshold();
       for (const Candidate& child : children) {
         if (child.bound > t) stack.push_back(child);

@@ -6,11 +6,6 @@
 #include <Eigen/Cholesky>
 
 namespace richmap {
-namespace {
-// Two matches closer than this are one hypothesis.
-constexpr double kHypothesisSeparationMeters = 0.25;
-const double kHypothesisSeparationRadians = DegreesToRadians(8.0);
-}  // namespace
 
 Status SlamOptions::Validate() const {
   if (particles < 1 || particles > 1000) return Status::Error("slam.particles: must be 1..1000");
@@ -27,6 +22,9 @@ Status SlamOptions::Validate() const {
   }
   if (local_map_nodes < 1 || local_map_nodes > 1000) return Status::Error("slam.local_map_nodes: must be 1..1000");
   if (prior_candidates < 1 || prior_candidates > 16) return Status::Error("slam.prior_candidates: must be 1..16");
+  if (!(prior_separation_meters >= 0.0) || !(prior_separation_radians >= 0.0)) {
+    return Status::Error("slam.prior_separation_meters/radians: must be >= 0");
+  }
   if (!(see_through_penalty >= 0.0) || !(lateral_penalty_per_square_meter >= 0.0) ||
       !(constant_velocity_penalty_per_square_meter >= 0.0) || !(narrow_window_velocity_penalty_per_square_meter >= 0.0)) {
     return Status::Error("slam.see_through_penalty/lateral_penalty_per_square_meter/constant_velocity_penalty_per_square_meter: must be >= 0");
@@ -154,7 +152,7 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
   const double linear = std::min(options_.correlative.linear_window_meters, 0.1 + options_.max_speed_meters_per_second * dt);
   const double angular = std::min(options_.correlative.angular_window_radians,
                                   DegreesToRadians(2.0) + options_.max_turn_radians_per_second * dt);
-  if (field_particle_ != best_index || field_node_count_ != node_count_) {
+  if (local_map_particle_ != best_index || local_map_node_count_ != node_count_) {
     local_map_ = OccupancyGrid(options_.resolution_meters);
     InsertionOptions insertion = insertion_;
     int nodes = 0;
@@ -164,8 +162,8 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
       InsertScan(*n->scan, n->pose, insertion, &local_map_);
     }
     field_.levels.clear();
-    field_particle_ = best_index;
-    field_node_count_ = node_count_;
+    local_map_particle_ = best_index;
+    local_map_node_count_ = node_count_;
   }
   if (field_.empty() || (field_.center_meters - latest.translation()).norm() > 0.25 * options_.correlative.field_radius_meters) {
     field_ = correlative_.BuildField(local_map_, latest.translation());
@@ -192,7 +190,7 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
                                        : options_.constant_velocity_penalty_per_square_meter;
     const std::vector<CorrelativeResult> found =
         correlative_.MatchCandidates(field_, prepared, center, linear_window, angular_window, options_.prior_candidates,
-                                     kHypothesisSeparationMeters, kHypothesisSeparationRadians, parallel_, 2);
+                                     options_.prior_separation_meters, options_.prior_separation_radians, parallel_, 2);
     const HypothesisPenalties penalties{options_.see_through_penalty, options_.lateral_penalty_per_square_meter,
                                         speed_weight};
     ChosenHypothesis chosen = ChooseHypothesis(found, local_map_, prepared, latest, expected, penalties);
@@ -200,31 +198,31 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
     return std::make_pair(chosen, center);
   };
   auto [chosen, center] = search(linear, angular);
-  const CorrelativeResult& match = chosen.match;
+  // Searches a wider window and keeps what it finds if that is the better hypothesis.
+  auto search_again = [&, &chosen = chosen](double linear_window, double angular_window) {
+    const ChosenHypothesis wider = search(linear_window, angular_window).first;
+    if (wider.value > chosen.value) chosen = wider;
+  };
+  // A match that fits clearly worse than the last scan's may be the wrong place.
+  auto fits_poorly = [&](const CorrelativeResult& match) { return match.score < 0.85 * last_match_score_; };
   // A best match near the edge of a window narrowed by the time since the last scan may
   // have its true optimum outside it: stamps in real logs are not always what they say (a
   // scan stamped 50 ms after the last but turned 28 degrees). Search the full window then.
-  const Rigid2 found = center.inverse() * match.pose;
+  const Rigid2 found = center.inverse() * chosen.match.pose;
   const bool at_edge = (linear < options_.correlative.linear_window_meters &&
                         std::max(std::abs(found.x_meters), std::abs(found.y_meters)) > 0.7 * linear) ||
                        (angular < options_.correlative.angular_window_radians &&
                         std::abs(found.theta_radians) > 0.7 * angular);
-  // So may a match that fits clearly worse than the last scan's did.
-  const bool poor = match.score < 0.85 * last_match_score_;
-  if (at_edge || poor) {
-    const ChosenHypothesis wide =
-        search(options_.correlative.linear_window_meters, options_.correlative.angular_window_radians).first;
-    if (wide.value > chosen.value) chosen = wide;
+  if (at_edge || fits_poorly(chosen.match)) {
+    search_again(options_.correlative.linear_window_meters, options_.correlative.angular_window_radians);
   }
   // Logs that kept one scan a second turn past the full window (CSAIL: 78 degrees between
-  // two scans). A match turned to that window's very edge, or still fitting clearly worse
-  // than the last scan's, is searched again over the extended one.
+  // two scans). A match turned to that window's very edge, or still fitting poorly, is
+  // searched again over the extended one.
   const Rigid2 chosen_motion = latest.inverse() * chosen.match.pose;
   if (std::abs(chosen_motion.theta_radians) > 0.9 * options_.correlative.angular_window_radians ||
-      chosen.match.score < 0.85 * last_match_score_) {
-    const ChosenHypothesis extended =
-        search(options_.extended_linear_window_meters, options_.extended_angular_window_radians).first;
-    if (extended.value > chosen.value) chosen = extended;
+      fits_poorly(chosen.match)) {
+    search_again(options_.extended_linear_window_meters, options_.extended_angular_window_radians);
   }
   last_match_score_ = chosen.match.score;
   return best.pose.inverse() * chosen.match.pose;

@@ -78,6 +78,8 @@ struct SlamOptions {
   // (a scan stamped 50 ms after the last, turned 28 degrees); only a window narrowed by a
   // short step, around that prediction, uses the larger weight below.
   int prior_candidates = 4;
+  double prior_separation_meters = 0.25;  // two matches closer than this (and the angle) are one hypothesis
+  double prior_separation_radians = DegreesToRadians(8.0);
   double see_through_penalty = 1.0;
   double lateral_penalty_per_square_meter = 0.1;
   double constant_velocity_penalty_per_square_meter = 0.02;
@@ -176,12 +178,13 @@ class RbpfSlam {
   int latest_node_index_ = -1;
   Rigid2 latest_node_from_robot_;
   double last_scan_stamp_seconds_ = 0.0;
-  // The correlative field of the best particle's map, rebuilt when that map changes or the
-  // robot nears the field's edge.
+  // Without odometry: a map of the best particle's last readings, rebuilt when that particle
+  // or its trajectory changes, and its correlative field, rebuilt then or when the robot nears
+  // the field's edge.
   CorrelativeField field_;
   OccupancyGrid local_map_;
-  int field_particle_ = -1;
-  int field_node_count_ = -1;
+  int local_map_particle_ = -1;   // whose last readings local_map_ holds, and how many nodes
+  int local_map_node_count_ = -1; // that particle had then
   double last_match_score_ = 0.0;  // the correlative score of the previous scan (no odometry)
   std::mt19937_64 resample_rng_;
 };
