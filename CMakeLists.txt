@@ -29,7 +29,7 @@ if(RICHMAP_FUZZ)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d objdetect)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d objdetect)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.81 REQUIRED)
 find_package(PNG REQUIRED)

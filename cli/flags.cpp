@@ -27,6 +27,11 @@ void Flags::Bool(const std::string& name, std::string help) {
   flags_[name] = {Type::kBool, "false", std::move(help)};
 }
 
+void Flags::StringList(const std::string& name, std::string help, bool required) {
+  order_.push_back(name);
+  flags_[name] = {Type::kStringList, "", std::move(help), required};
+}
+
 Status Flags::Parse(const std::vector<std::string>& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     std::string arg = args[i];
@@ -70,6 +75,7 @@ Status Flags::Parse(const std::vector<std::string>& args) {
         return Status::Error(command_ + ": --" + name + " expects an integer, got '" + value + "'");
       }
     }
+    if (flag.type == Type::kStringList) flag.values.push_back(value);
     flag.value = value;
     flag.given = true;
   }
@@ -99,6 +105,7 @@ std::string Flags::Usage() const {
     const Flag& f = flags_.at(name);
     std::string left = "  --" + name;
     if (f.type == Type::kString) left += " TEXT";
+    if (f.type == Type::kStringList) left += " TEXT...";
     if (f.type == Type::kDouble) left += " NUMBER";
     if (f.type == Type::kInt) left += " N";
     s << left << std::string(left.size() < 28 ? 28 - left.size() : 1, ' ') << f.help;
@@ -123,6 +130,7 @@ std::string Flags::GetString(const std::string& name) const { return Find(name).
 double Flags::GetDouble(const std::string& name) const { return std::stod(Find(name).value); }
 long long Flags::GetInt(const std::string& name) const { return std::stoll(Find(name).value); }
 bool Flags::GetBool(const std::string& name) const { return Find(name).value == "true"; }
+std::vector<std::string> Flags::GetStrings(const std::string& name) const { return Find(name).values; }
 bool Flags::WasGiven(const std::string& name) const { return Find(name).given; }
 
 }  // namespace richmap::cli

@@ -19,6 +19,8 @@ class Flags {
   void Double(const std::string& name, double fallback, std::string help);
   void Int(const std::string& name, long long fallback, std::string help);
   void Bool(const std::string& name, std::string help);  // present = true
+  // May be given several times (`--positives A --positives B`); each adds a value.
+  void StringList(const std::string& name, std::string help, bool required = false);
 
   // Parses argv after the subcommand. `--help` sets help_requested().
   Status Parse(const std::vector<std::string>& args);
@@ -34,16 +36,18 @@ class Flags {
   double GetDouble(const std::string& name) const;
   long long GetInt(const std::string& name) const;
   bool GetBool(const std::string& name) const;
+  std::vector<std::string> GetStrings(const std::string& name) const;
   bool WasGiven(const std::string& name) const;
 
  private:
-  enum class Type { kString, kDouble, kInt, kBool };
+  enum class Type { kString, kDouble, kInt, kBool, kStringList };
   struct Flag {
     Type type;
     std::string value;
     std::string help;
     bool required = false;
     bool given = false;
+    std::vector<std::string> values;  // kStringList
   };
   const Flag& Find(const std::string& name) const;
 

@@ -20,6 +20,8 @@ commands:
   sim      simulate a world and write a CARMEN log and its ground-truth trajectory
   slam     map a CARMEN log offline (RBPF, with or without odometry)
   map      build the rich map (occupancy, temperature, objects) of a log with camera lines offline
+  train-detector  train an MB-LBP cascade (OpenCV XML) from labelled photos
+  detect   run a cascade on a folder of photos and score it against their labels
   eval     score a trajectory against relations (Kuemmerle et al. 2009) or a true trajectory
 
 Run `richmap COMMAND --help` for a command's flags.
@@ -41,6 +43,8 @@ int main(int argc, char** argv) {
     if (command == "eval") return richmap::cli::RunEval(args);
     if (command == "slam") return richmap::cli::RunSlam(args);
     if (command == "map") return richmap::cli::RunMap(args);
+    if (command == "train-detector") return richmap::cli::RunTrainDetector(args);
+    if (command == "detect") return richmap::cli::RunDetect(args);
   } catch (const std::exception& e) {
     std::cerr << "richmap " << command << ": " << e.what() << "\n";
     return 1;

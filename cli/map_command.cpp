@@ -47,7 +47,7 @@ int RunMap(const std::vector<std::string>& args) {
   options.slam.particles = static_cast<int>(flags.GetInt("particles"));
   options.slam.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
   options.slam.use_odometry = !flags.GetBool("no-odometry");
-  StatusOr<FusionSetup> fusion = FusionFromFlags(flags, std::nullopt);
+  StatusOr<FusionSetup> fusion = FusionFromFlags(flags, std::nullopt, ModelSet::kRealPhotos);
   if (!fusion.ok()) {
     std::cerr << "map: " << fusion.status().message() << "\n";
     return 1;
@@ -74,6 +74,7 @@ int RunMap(const std::vector<std::string>& args) {
   ThreadPool pool(static_cast<int>(flags.GetInt("threads")));
   RichMapper mapper(options, [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); },
                     fusion->detector);
+  if (fusion->detector) std::cerr << "map: detecting objects with " << fusion->detector_description << "\n";
   const bool progress = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   double first_stamp = -1, last_stamp = 0;
@@ -86,8 +87,14 @@ int RunMap(const std::vector<std::string>& args) {
       return 1;
     }
     if (!next->has_value()) break;
-    const SensorMessage& m = **next;
+    SensorMessage& m = **next;
     ++messages;
+    if (auto* frame = std::get_if<CameraFrame>(&m); frame && fusion->detections != DetectionSource::kGroundTruth) {
+      // Boxes a log carries (the simulator's truth) are used only when asked for; the cascades
+      // look at the pixels instead.
+      frame->has_detections = false;
+      frame->detections.clear();
+    }
     const double stamp = StampSeconds(m);
     if (StatusOr<int> added = mapper.Add(m); !added.ok()) {
       if (++refused <= 20) {

@@ -12,6 +12,7 @@
 #include "mapping/sensor/jpeg_codec.h"
 #include "server/video/video_frame.h"
 #include "cli/file_text.h"
+#include "cli/detection_worker.h"
 #include "cli/fusion_flags.h"
 #include "cli/flags.h"
 #include "drivers/replay/replay_source.h"
@@ -200,7 +201,7 @@ int RunServe(const std::vector<std::string>& args) {
     std::cerr << "serve: --thermal-max must be above --thermal-min\n";
     return 2;
   }
-  StatusOr<FusionSetup> fusion = FusionFromFlags(flags, simulator_calibration);
+  StatusOr<FusionSetup> fusion = FusionFromFlags(flags, simulator_calibration, simulator_calibration ? ModelSet::kSimulator : ModelSet::kRealPhotos);
   if (!fusion.ok()) {
     std::cerr << "serve: " << fusion.status().message() << "\n";
     return 1;
@@ -212,8 +213,17 @@ int RunServe(const std::vector<std::string>& args) {
     std::cerr << "serve: " << s.message() << "\n";
     return 2;
   }
-  LiveMapper mapper(mapper_options, fusion->detector);
-  const bool detect_on_frames = fusion->detector != nullptr;
+  // Detection never runs on the mapper's thread: the worker hands the mapper boxes only.
+  LiveMapper mapper(mapper_options);
+  std::unique_ptr<DetectionWorker> detection_worker;
+  if (fusion->detector && mapper_options.visible) {
+    std::optional<BeamProjector> band_projector;
+    band_projector.emplace(CameraModel(mapper_options.visible->intrinsics), mapper_options.visible->camera_from_laser,
+                           BeamProjectorOptions{});
+    detection_worker = std::make_unique<DetectionWorker>(fusion->detector, band_projector, DetectionWorkerOptions{},
+                                                         [&mapper](CameraFrame boxes) { mapper.Push(std::move(boxes)); });
+    std::cerr << "serve: detecting objects with " << fusion->detector_description << "\n";
+  }
 
   server::LiveSources live;
   live.snapshot = [&mapper] { return mapper.Latest(); };
@@ -237,6 +247,14 @@ int RunServe(const std::vector<std::string>& args) {
       j["mapper"] = {{"scans", snap->scans}, {"processed", snap->processed}, {"particles", snap->particles},
                      {"neff", snap->neff}, {"dropped", mapper.dropped()}, {"queue_depth", mapper.queue_depth()},
                      {"map_version", snap->version}};
+      if (detection_worker) {
+        const DetectionWorkerCounters d = detection_worker->counters();
+        j["detector"] = {{"models", fusion->detector_description}, {"frames", d.submitted}, {"detected", d.detected},
+                         {"skipped", d.skipped}, {"dropped", d.dropped}, {"failed", d.failed},
+                         {"mean_milliseconds", d.mean_milliseconds}, {"last_error", d.last_error}};
+      } else {
+        j["detector"] = {{"models", fusion->detections == DetectionSource::kGroundTruth ? "ground truth" : "none"}};
+      }
       const InputErrors refused = mapper.errors();
       nlohmann::json by_cause = nlohmann::json::object();
       for (int c = 0; c < static_cast<int>(GateCause::kCount); ++c) {
@@ -336,12 +354,12 @@ int RunServe(const std::vector<std::string>& args) {
                                    server::Feed::kVisible, frame->stamp_seconds, frame->width, frame->height, 0, 0,
                                    *frame->jpeg, overlay(visible_overlay, frame->detections, frame->stamp_seconds))));
       }
-      if (frame->has_detections) {
+      if (detection_worker) {
+        detection_worker->Submit(*frame, latest_scan);  // the cascades look at the pixels
+      } else if (frame->has_detections && fusion->detections == DetectionSource::kGroundTruth) {
         CameraFrame boxes_only = *frame;  // the mapper needs the boxes, not the pixels
         boxes_only.jpeg.reset();
         mapper.Push(std::move(boxes_only));
-      } else if (detect_on_frames && frame->jpeg) {
-        mapper.Push(std::move(message));  // the detector runs on the pixels, on the mapper's thread
       }
     }
   });

@@ -1,3 +1,5 @@
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -15,6 +17,37 @@ StatusOr<sim::SimulatorOptions> LoadSimulatorOptions(const std::string& config_p
   if (!text.ok()) return text.status();
   return sim::ParseSimulatorOptionsJson(*text, config_path);
 }
+
+namespace {
+
+// One frame for detector training: the JPEG as the camera gave it and its true boxes as YOLO
+// lines. The file names carry world, seed and frame number so sets from several runs merge.
+Status WriteLabelledFrame(const std::string& dir, const std::string& world, std::uint64_t seed, std::uint64_t index,
+                          const CameraFrame& frame, const std::vector<Detection>& boxes, double min_box_pixels) {
+  if (!frame.jpeg) return Status::Ok();
+  char stem[160];
+  std::snprintf(stem, sizeof stem, "%s_s%llu_%06llu", world.c_str(), static_cast<unsigned long long>(seed),
+                static_cast<unsigned long long>(index));
+  const std::filesystem::path base(dir);
+  std::ofstream image(base / "images" / (std::string(stem) + ".jpg"), std::ios::binary);
+  image.write(reinterpret_cast<const char*>(frame.jpeg->data()), static_cast<std::streamsize>(frame.jpeg->size()));
+  std::ofstream labels(base / "labels" / (std::string(stem) + ".txt"));
+  labels.precision(6);
+  labels << std::fixed;
+  for (const Detection& d : boxes) {
+    const cv::Rect2d b = d.box_pixels & cv::Rect2d(0, 0, frame.width, frame.height);
+    if (b.width < min_box_pixels || b.height < min_box_pixels) continue;
+    const int class_id = d.object_class == ObjectClass::kGasCylinder ? 0 : 1;
+    labels << class_id << ' ' << (b.x + b.width / 2) / frame.width << ' ' << (b.y + b.height / 2) / frame.height << ' '
+           << b.width / frame.width << ' ' << b.height / frame.height << "\n";
+  }
+  image.flush();
+  labels.flush();
+  if (!image || !labels) return Status::Error(dir + ": cannot write frame " + stem);
+  return Status::Ok();
+}
+
+}  // namespace
 
 int RunSim(const std::vector<std::string>& args) {
   Flags flags("sim",
@@ -35,6 +68,10 @@ int RunSim(const std::vector<std::string>& args) {
   flags.Double("camera-rate", 10.0, "visible camera frames per second in the log (the camera runs at 30)");
   flags.Bool("no-camera-images", "visible camera: write the detection boxes without the JPEG");
   flags.String("out-calibration", "", "write the simulated cameras' calibration (YAML) here");
+  flags.String("labelled-frames", "",
+               "also write each visible frame as DIR/images/*.jpg with its true boxes as DIR/labels/*.txt\n"
+               "                            (YOLO: class 0 gas_cylinder, 1 fire_extinguisher), to train detectors on");
+  flags.Int("min-box-pixels", 12, "labelled frames: boxes narrower or lower than this are left out of the labels");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
   const double duration = flags.GetDouble("duration");
   if (!(duration > 0.0 && duration <= 1e6)) {
@@ -95,9 +132,21 @@ int RunSim(const std::vector<std::string>& args) {
     }
   }
   const bool camera_images = !flags.GetBool("no-camera-images");
+  const std::string labelled_dir = flags.GetString("labelled-frames");
+  if (!labelled_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(std::filesystem::path(labelled_dir) / "images", error);
+    std::filesystem::create_directories(std::filesystem::path(labelled_dir) / "labels", error);
+    if (error) {
+      std::cerr << "sim: " << labelled_dir << ": cannot create: " << error.message() << "\n";
+      return 1;
+    }
+  }
+  const double min_box_pixels = static_cast<double>(flags.GetInt("min-box-pixels"));
   const auto seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
   log << "# richmap sim: world " << world->name << ", seed " << seed << ", " << duration << " s"
       << (options->odometry.enabled ? "" : ", no odometry (poses zeroed)") << "\n";
+  const std::string world_name = world->name;
   sim::Simulator simulator(std::move(world).value(), *options, seed);
   const std::string host = "richmap-sim";
   std::uint64_t scans = 0, odometry = 0, thermal_frames = 0, camera_frames = 0;
@@ -120,6 +169,14 @@ int RunSim(const std::vector<std::string>& args) {
         ++thermal_frames;
       } else if (const auto* frame = std::get_if<CameraFrame>(&m)) {
         log << carmen::FormatCamera(*frame, camera_images, host) << "\n";
+        if (!labelled_dir.empty()) {
+          if (Status s = WriteLabelledFrame(labelled_dir, world_name, seed, camera_frames, *frame,
+                                            simulator.last_camera_detections(), min_box_pixels);
+              !s.ok()) {
+            std::cerr << "sim: " << s.message() << "\n";
+            return 1;
+          }
+        }
         ++camera_frames;
       }
       const double stamp = StampSeconds(m);

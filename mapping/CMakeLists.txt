@@ -16,6 +16,10 @@ add_library(richmap_mapping STATIC
   grid/rich_layers.cpp
   fusion/beam_projector.cpp
   detection/object_detector.cpp
+  detection/lbp_cascade.cpp
+  detection/cascade_trainer.cpp
+  detection/training_samples.cpp
+  detection/detection_scoring.cpp
   fusion/thermal_fusion.cpp
   fusion/rich_map.cpp
   fusion/object_fusion.cpp

@@ -30,6 +30,7 @@ richmap_test(mapping_tests
     mapping/grid/occupancy_grid_test.cpp
     mapping/grid/rich_layers_test.cpp
     mapping/slam/slam_test.cpp
+    mapping/detection/lbp_cascade_test.cpp
   LIBS richmap_mapping opencv_calib3d)
 
 richmap_test(slam_simulation_tests
@@ -40,6 +41,7 @@ richmap_test(slam_simulation_tests
           mapping/fusion/experiments_simulation_test.cpp
           mapping/fusion/calibration_error_simulation_test.cpp
           mapping/fusion/layer_checkpoint_simulation_test.cpp
+          mapping/fusion/object_removal_simulation_test.cpp
   LIBS richmap_mapping richmap_simulator)
 
 richmap_test(drivers_tests

@@ -1,9 +1,12 @@
 #include "mapping/detection/object_detector.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/objdetect.hpp>
+
+#include "mapping/detection/training_samples.h"
 
 namespace richmap {
 
@@ -49,9 +52,22 @@ StatusOr<std::unique_ptr<CascadeDetector>> CascadeDetector::FromXml(const std::s
 
 StatusOr<std::vector<Detection>> CascadeDetector::Detect(const cv::Mat& bgr) {
   if (bgr.empty() || bgr.type() != CV_8UC3) return Status::Error("detector: expected an 8-bit BGR image");
-  cv::Mat grey;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  cv::equalizeHist(grey, grey);
+  return DetectPrepared(PrepareForDetection(bgr, 0).grey);
+}
+
+cv::Size CascadeDetector::window() const { return impl_->classifier.getOriginalWindowSize(); }
+
+StatusOr<std::vector<cv::Rect>> CascadeDetector::Candidates(const cv::Mat& grey) {
+  if (grey.empty() || grey.type() != CV_8UC1) return Status::Error("detector: expected an 8-bit grey image");
+  std::vector<cv::Rect> boxes;
+  std::vector<int> neighbours;
+  impl_->classifier.detectMultiScale(grey, boxes, neighbours, options_.scale_factor, 0, 0,
+                                     cv::Size(options_.min_size_pixels, options_.min_size_pixels));
+  return boxes;
+}
+
+StatusOr<std::vector<Detection>> CascadeDetector::DetectPrepared(const cv::Mat& grey) {
+  if (grey.empty() || grey.type() != CV_8UC1) return Status::Error("detector: expected an 8-bit grey image");
   std::vector<cv::Rect> boxes;
   std::vector<int> neighbours;
   impl_->classifier.detectMultiScale(grey, boxes, neighbours, options_.scale_factor, options_.min_neighbors, 0,
@@ -61,6 +77,27 @@ StatusOr<std::vector<Detection>> CascadeDetector::Detect(const cv::Mat& bgr) {
     detections.push_back({cv::Rect2d(boxes[i]), object_class_, i < neighbours.size() ? static_cast<float>(neighbours[i]) : 1.0f});
   }
   return detections;
+}
+
+StatusOr<std::vector<Detection>> MultiDetector::Detect(const cv::Mat& bgr) {
+  std::vector<Detection> all;
+  for (const auto& detector : detectors_) {
+    StatusOr<std::vector<Detection>> found = detector->Detect(bgr);
+    if (!found.ok()) return found.status();
+    all.insert(all.end(), found->begin(), found->end());
+  }
+  return all;
+}
+
+StatusOr<std::vector<Detection>> DetectInBand(ObjectDetector& detector, const cv::Mat& bgr, int top_row, int bottom_row) {
+  top_row = std::clamp(top_row, 0, bgr.rows);
+  bottom_row = std::clamp(bottom_row, top_row, bgr.rows);
+  if (bottom_row - top_row < 8) return std::vector<Detection>{};
+  // A view of the rows, not a copy; the detector reads it as an image of its own.
+  StatusOr<std::vector<Detection>> found = detector.Detect(bgr.rowRange(top_row, bottom_row));
+  if (!found.ok()) return found.status();
+  for (Detection& d : *found) d.box_pixels.y += top_row;
+  return found;
 }
 
 StatusOr<std::vector<Detection>> CheckDetections(const std::vector<Detection>& detections, int width, int height) {

@@ -43,6 +43,11 @@ class CascadeDetector : public ObjectDetector {
   static StatusOr<std::unique_ptr<CascadeDetector>> FromXml(const std::string& xml_text, ObjectClass object_class,
                                                             const CascadeDetectorOptions& options);
   StatusOr<std::vector<Detection>> Detect(const cv::Mat& bgr) override;
+  // On an image already prepared as PrepareForDetection does (grey, equalised).
+  StatusOr<std::vector<Detection>> DetectPrepared(const cv::Mat& grey);
+  // Every window the cascade accepts, before grouping (for curves over min_neighbors).
+  StatusOr<std::vector<cv::Rect>> Candidates(const cv::Mat& grey);
+  cv::Size window() const;
 
  private:
   CascadeDetector(ObjectClass object_class, const CascadeDetectorOptions& options);
@@ -51,6 +56,21 @@ class CascadeDetector : public ObjectDetector {
   ObjectClass object_class_;
   CascadeDetectorOptions options_;
 };
+
+// Several detectors (one cascade per class) run on the same image, their boxes together.
+class MultiDetector : public ObjectDetector {
+ public:
+  explicit MultiDetector(std::vector<std::shared_ptr<ObjectDetector>> detectors) : detectors_(std::move(detectors)) {}
+  StatusOr<std::vector<Detection>> Detect(const cv::Mat& bgr) override;
+  bool empty() const { return detectors_.empty(); }
+
+ private:
+  std::vector<std::shared_ptr<ObjectDetector>> detectors_;
+};
+
+// Runs a detector on the rows [top_row, bottom_row) only — the band where the laser's beams
+// land, since fusion uses only boxes a beam hits — and returns boxes in the whole image's pixels.
+StatusOr<std::vector<Detection>> DetectInBand(ObjectDetector& detector, const cv::Mat& bgr, int top_row, int bottom_row);
 
 // Boxes from any source (a detector, a test) before fusion: a box with a non-finite or
 // non-positive size, or an unknown class, is an error naming it; a box reaching outside the

@@ -61,7 +61,7 @@ void InstanceTracker::Update(const std::vector<ObjectInstance>& extracted,
       track.instance = updated;
       ++track.seen;
       track.missing = 0;
-      if (!track.confirmed && track.seen >= options_.confirm_updates) {
+      if (!track.confirmed && track.seen >= options_.confirm_updates && !track.needs_sighting) {
         track.confirmed = true;
         track.instance.first_seen_seconds = stamp_seconds;
         track.instance.last_seen_seconds = stamp_seconds;
@@ -83,7 +83,13 @@ void InstanceTracker::Update(const std::vector<ObjectInstance>& extracted,
     fresh.instance = extracted[e];
     fresh.instance.id = next_id_++;
     fresh.seen = 1;
-    fresh.confirmed = options_.confirm_updates <= 1;
+    for (const RemovedInstance& gone : removed_) {
+      if (gone.instance.object_class == fresh.instance.object_class &&
+          (gone.instance.position_meters - fresh.instance.position_meters).norm() <= options_.match_distance_meters) {
+        fresh.needs_sighting = true;
+      }
+    }
+    fresh.confirmed = options_.confirm_updates <= 1 && !fresh.needs_sighting;
     fresh.instance.first_seen_seconds = stamp_seconds;
     fresh.instance.last_seen_seconds = stamp_seconds;
     kept.push_back(fresh);
@@ -95,6 +101,14 @@ void InstanceTracker::Update(const std::vector<ObjectInstance>& extracted,
     for (const auto& [point, object_class] : flagged_points_in_map) {
       if (object_class == instance.object_class && (point - instance.position_meters).norm() <= reach) {
         instance.last_seen_seconds = stamp_seconds;
+        if (track.needs_sighting) {
+          // Seen again: it is back (or another stands there). It counts from now.
+          track.needs_sighting = false;
+          if (track.seen >= options_.confirm_updates) {
+            track.confirmed = true;
+            instance.first_seen_seconds = stamp_seconds;
+          }
+        }
         break;
       }
     }

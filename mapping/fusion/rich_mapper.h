@@ -69,6 +69,10 @@ class InstanceTracker {
     int seen = 0;     // consecutive updates it was extracted in
     int missing = 0;  // consecutive updates it was not
     bool confirmed = false;
+    // Where a removed instance of its class stood, an extracted cluster may be the old
+    // sightings brought back by a replay of the layers; it is shown only once a beam flagged by
+    // a detection lands on it again.
+    bool needs_sighting = false;
   };
   InstanceTrackerOptions options_;
   std::vector<Track> tracks_;

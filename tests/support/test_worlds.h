@@ -82,4 +82,49 @@ inline sim::World ChangingRoom() {
   return world;
 }
 
+// Away and back: a 24 x 5 m hall with a pillar wall in the middle; a gas cylinder stands near
+// the west end. The robot shuttles around the pillar along the hall (about 50 s a lap at
+// 1 m/s). At 55 s, while the robot drives east with its back to it, the cylinder is carried
+// away; the robot comes back past its place and goes on passing it, lap after lap.
+inline sim::World AwayAndBack() {
+  sim::World world;
+  world.name = "away_and_back";
+  const struct {
+    const char* id;
+    Eigen::Vector2d a, b;
+  } walls[] = {{"south", {-12, -2.5}, {12, -2.5}}, {"east", {12, -2.5}, {12, 2.5}},  {"north", {12, 2.5}, {-12, 2.5}},
+               {"west", {-12, 2.5}, {-12, -2.5}},  {"pillar", {-6, 0}, {6, 0}}};
+  for (const auto& w : walls) {
+    sim::Wall wall;
+    wall.id = w.id;
+    wall.points = {w.a, w.b};
+    world.walls.push_back(wall);
+  }
+  sim::WorldObject cylinder;
+  cylinder.id = "cylinder";
+  cylinder.kind = sim::ObjectKind::kGasCylinder;
+  cylinder.position_meters = {-10.6, 1.6};
+  cylinder.colour = {40, 120, 60};
+  world.objects.push_back(cylinder);
+  sim::WorldObject extinguisher;
+  extinguisher.id = "extinguisher";
+  extinguisher.kind = sim::ObjectKind::kFireExtinguisher;
+  extinguisher.position_meters = {10.8, -1.9};
+  extinguisher.radius_meters = 0.1;
+  extinguisher.height_meters = 0.6;
+  extinguisher.colour = {200, 20, 20};
+  world.objects.push_back(extinguisher);
+  sim::Event removal;
+  removal.time_seconds = 55.0;
+  removal.type = sim::Event::Type::kRemoveObject;
+  removal.object_index = 0;
+  world.events = {removal};
+  world.robot.start = Rigid2{-9.0, -1.2, 0.0};
+  world.robot.max_linear_speed_meters_per_second = 1.0;
+  world.robot.max_angular_speed_radians_per_second = DegreesToRadians(90.0);
+  world.robot.waypoints = {{9.5, -1.2}, {9.5, 1.2}, {-9.0, 1.2}, {-9.0, -1.2}};
+  world.robot.loop = true;
+  return world;
+}
+
 }  // namespace richmap::testing

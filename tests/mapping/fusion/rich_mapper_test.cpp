@@ -230,6 +230,53 @@ TEST_CASE("InstanceTracker keeps ids and first-seen, refreshes last-seen, remove
   CHECK(tracker.instances()[1].first_seen_seconds == 15.0);
 }
 
+TEST_CASE("InstanceTracker: a removed object stays removed until a detection sees it again", "[mapping][fusion]") {
+  // The defect: a cylinder carried away was removed, then a replay of the layers brought its
+  // old sightings back as a small cluster at the same place, confirmed as a new instance.
+  InstanceTrackerOptions options;
+  options.missing_updates_to_remove = 2;
+  options.confirm_updates = 2;
+  InstanceTracker tracker(options);
+  ObjectInstance cylinder;
+  cylinder.object_class = ObjectClass::kGasCylinder;
+  cylinder.position_meters = {2.0, 1.0};
+  cylinder.extent_meters = 0.1;
+  const std::pair<Eigen::Vector2d, ObjectClass> flagged{Eigen::Vector2d(2.0, 1.05), ObjectClass::kGasCylinder};
+  tracker.Update({cylinder}, {flagged}, 1.0);
+  tracker.Update({cylinder}, {flagged}, 2.0);
+  REQUIRE(tracker.instances().size() == 1);
+  tracker.Update({}, {}, 3.0);
+  tracker.Update({}, {}, 4.0);
+  REQUIRE(tracker.removed().size() == 1);
+  REQUIRE(tracker.instances().empty());
+
+  ObjectInstance ghost = cylinder;  // 2 cells of old sightings, no beam flagged on them now
+  ghost.position_meters = {2.05, 1.0};
+  ghost.cells = 2;
+  for (double t = 5.0; t < 15.0; t += 1.0) {
+    tracker.Update({ghost}, {}, t);
+    CHECK(tracker.instances().empty());
+  }
+  // Another class there is another matter: shown as usual.
+  ObjectInstance extinguisher = cylinder;
+  extinguisher.object_class = ObjectClass::kFireExtinguisher;
+  tracker.Update({ghost, extinguisher}, {}, 15.0);
+  tracker.Update({ghost, extinguisher}, {}, 16.0);
+  REQUIRE(tracker.instances().size() == 1);
+  CHECK(tracker.instances()[0].object_class == ObjectClass::kFireExtinguisher);
+  // The cylinder put back, seen by the camera: it returns at once, as a new instance.
+  tracker.Update({ghost, extinguisher}, {flagged}, 17.0);
+  REQUIRE(tracker.instances().size() == 2);
+  int cylinders = 0;
+  for (const ObjectInstance& i : tracker.instances()) {
+    if (i.object_class != ObjectClass::kGasCylinder) continue;
+    ++cylinders;
+    CHECK(i.first_seen_seconds == 17.0);
+    CHECK(i.id != tracker.removed()[0].instance.id);
+  }
+  CHECK(cylinders == 1);
+}
+
 TEST_CASE("InstanceTracker shows an instance only once confirmed, and forgets a tentative one silently",
           "[mapping][fusion]") {
   InstanceTrackerOptions options;

@@ -1,0 +1,105 @@
+#include "cli/detection_worker.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace richmap::cli {
+
+DetectionWorker::DetectionWorker(std::shared_ptr<ObjectDetector> detector, std::optional<BeamProjector> projector,
+                                 DetectionWorkerOptions options, std::function<void(CameraFrame)> deliver)
+    : detector_(std::move(detector)),
+      projector_(std::move(projector)),
+      options_(options),
+      deliver_(std::move(deliver)),
+      thread_([this] { Run(); }) {}
+
+DetectionWorker::~DetectionWorker() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void DetectionWorker::Submit(const CameraFrame& frame, const std::optional<LaserScan>& latest_scan) {
+  if (!frame.jpeg) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++counters_.submitted;
+    if (frame.stamp_seconds - last_accepted_stamp_ < options_.min_interval_seconds &&
+        frame.stamp_seconds >= last_accepted_stamp_) {
+      ++counters_.skipped;
+      return;
+    }
+    last_accepted_stamp_ = frame.stamp_seconds;
+    if (waiting_) ++counters_.dropped;  // the older waiting frame gives way to this one
+    std::optional<LaserScan> scan;
+    if (latest_scan && std::abs(latest_scan->stamp_seconds - frame.stamp_seconds) <= options_.max_scan_age_seconds) {
+      scan = latest_scan;
+    }
+    waiting_.emplace(frame, std::move(scan));
+  }
+  wake_.notify_one();
+}
+
+DetectionWorkerCounters DetectionWorker::counters() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return counters_;
+}
+
+std::pair<int, int> DetectionWorker::Band(const CameraFrame& frame, const std::optional<LaserScan>& scan) const {
+  if (!projector_ || !scan) return {0, frame.height};
+  double top = 1e9, bottom = -1e9;
+  for (const ProjectedBeam& beam : projector_->Project(*scan)) {
+    if (!beam.visible) continue;
+    top = std::min(top, beam.pixel.y());
+    bottom = std::max(bottom, beam.pixel.y());
+  }
+  if (top > bottom) return {0, frame.height};  // no beam in view: nothing to fuse, search it all
+  const double margin = options_.band_margin_fraction * frame.height;
+  return {static_cast<int>(std::floor(std::max(0.0, top - margin))),
+          static_cast<int>(std::ceil(std::min<double>(frame.height, bottom + margin)))};
+}
+
+void DetectionWorker::Run() {
+  for (;;) {
+    std::pair<CameraFrame, std::optional<LaserScan>> job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return stopping_ || waiting_.has_value(); });
+      if (stopping_) return;
+      job = std::move(*waiting_);
+      waiting_.reset();
+    }
+    const auto started = std::chrono::steady_clock::now();
+    CameraFrame& frame = job.first;
+    StatusOr<cv::Mat> bgr = DecodeCameraFrame(frame);
+    StatusOr<std::vector<Detection>> found = bgr.status();
+    if (bgr.ok()) {
+      const auto [top, bottom] = Band(frame, job.second);
+      found = DetectInBand(*detector_, *bgr, top, bottom);
+    }
+    const double milliseconds =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!found.ok()) {
+        ++counters_.failed;
+        counters_.last_error = frame.sensor_name + " at " + std::to_string(frame.stamp_seconds) + " s: " +
+                               found.status().message();
+        continue;
+      }
+      ++counters_.detected;
+      counters_.last_milliseconds = milliseconds;
+      counters_.mean_milliseconds += (milliseconds - counters_.mean_milliseconds) / static_cast<double>(counters_.detected);
+    }
+    frame.jpeg.reset();
+    frame.has_detections = true;
+    frame.detections = std::move(*found);
+    deliver_(std::move(frame));
+  }
+}
+
+}  // namespace richmap::cli

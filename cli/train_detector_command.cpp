@@ -1,0 +1,214 @@
+// richmap train-detector: an MB-LBP cascade from labelled photos, written as OpenCV XML.
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <random>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/detection_data.h"
+#include "cli/flags.h"
+#include "mapping/detection/cascade_trainer.h"
+#include "mapping/detection/object_detector.h"
+#include "runtime/thread_pool.h"
+
+namespace richmap::cli {
+
+namespace {
+
+StatusOr<cv::Size> ParseWindow(const std::string& text) {
+  int width = 0, height = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &extra) != 3 || (x != 'x' && x != 'X')) {
+    return Status::Error("--window must be WIDTHxHEIGHT, got '" + text + "'");
+  }
+  return cv::Size(width, height);
+}
+
+}  // namespace
+
+int RunTrainDetector(const std::vector<std::string>& args) {
+  Flags flags("train-detector",
+              "Trains a cascade of boosted stumps on MB-LBP features (Viola-Jones, as the thesis's detector)\n"
+              "from labelled photos and writes it as OpenCV cascade XML (loads in cv::CascadeClassifier).\n"
+              "Each positives folder holds images/ and labels/ (YOLO txt); each negatives folder holds images\n"
+              "without the object. The positives' images, their boxes masked, also give negatives.");
+  flags.String("class", "", "what the model detects: fire_extinguisher or gas_cylinder", true);
+  flags.StringList("positives",
+                   "a folder with images/ and labels/ (repeat for several); DIR:N gives its boxes N jittered\n"
+                   "                            copies instead of --copies (to weigh a small set from the robot's own place)",
+                   true);
+  flags.StringList("negatives", "a folder of images without the object (repeat for several)");
+  flags.String("out", "", "the cascade XML to write", true);
+  flags.String("window", "20x40", "detection window, WIDTHxHEIGHT pixels (the thesis: 30x64)");
+  flags.Int("stages", 20, "most stages to train");
+  flags.Double("min-hit-rate", 0.995, "each stage keeps at least this share of the positives");
+  flags.Double("max-false-alarm", 0.5, "each stage passes at most this share of its negatives");
+  flags.Int("max-weak", 100, "most weak classifiers per stage");
+  flags.Int("negatives-per-stage", 0, "negative windows mined per stage (0: as many as positives)");
+  flags.Int("copies", 4, "jittered copies per labelled box, besides the box and its mirror");
+  flags.Int("label-class", 0, "the YOLO class number of the object in the label files");
+  flags.Int("label-classes", 1, "how many classes the label files use (boxes of the others are background)");
+  flags.Int("max-side", 1280, "images are shrunk to at most this many pixels on their long side, as detect does");
+  flags.Bool("no-masked-negatives", "do not mine negatives from the positives' images");
+  flags.Int("seed", 1, "seed for sample jitter and negative mining (a run repeats exactly)");
+  flags.Int("threads", 0, "worker threads (0: all cores)");
+  if (auto exit_code = flags.ParseForCommand(args)) return *exit_code;
+
+  const std::string class_name = flags.GetString("class");
+  if (class_name != ToString(ObjectClass::kFireExtinguisher) && class_name != ToString(ObjectClass::kGasCylinder)) {
+    std::cerr << "train-detector: --class must be fire_extinguisher or gas_cylinder, got '" << class_name << "'\n";
+    return 2;
+  }
+  StatusOr<cv::Size> window = ParseWindow(flags.GetString("window"));
+  if (!window.ok()) {
+    std::cerr << "train-detector: " << window.status().message() << "\n";
+    return 2;
+  }
+  CascadeTrainerOptions options;
+  options.window_width = window->width;
+  options.window_height = window->height;
+  options.stages = static_cast<int>(flags.GetInt("stages"));
+  options.min_hit_rate = flags.GetDouble("min-hit-rate");
+  options.max_false_alarm = flags.GetDouble("max-false-alarm");
+  options.max_weak_per_stage = static_cast<int>(flags.GetInt("max-weak"));
+  options.negatives_per_stage = static_cast<int>(flags.GetInt("negatives-per-stage"));
+  options.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
+  if (Status s = options.Validate(); !s.ok()) {
+    std::cerr << "train-detector: " << s.message() << "\n";
+    return 2;
+  }
+  const long long copies = flags.GetInt("copies");
+  const long long threads = flags.GetInt("threads");
+  const long long max_side = flags.GetInt("max-side");
+  if (copies < 0 || copies > 100 || threads < 0 || threads > 256 || max_side < 64 || max_side > 8192) {
+    std::cerr << "train-detector: --copies must be 0..100, --threads 0..256, --max-side 64..8192\n";
+    return 2;
+  }
+  const auto started = std::chrono::steady_clock::now();
+
+  std::vector<LabelledImage> positive_images, negative_images;
+  std::vector<int> copies_of_image;  // jittered copies per box, by positive image
+  for (std::string folder : flags.GetStrings("positives")) {
+    long long folder_copies = copies;
+    if (const std::size_t colon = folder.rfind(':');
+        colon != std::string::npos && colon + 1 < folder.size() &&
+        folder.find_first_not_of("0123456789", colon + 1) == std::string::npos) {
+      folder_copies = std::stoll(folder.substr(colon + 1).substr(0, 4));
+      folder = folder.substr(0, colon);
+      if (folder_copies > 200) {
+        std::cerr << "train-detector: --positives DIR:N takes N up to 200\n";
+        return 2;
+      }
+    }
+    StatusOr<std::vector<LabelledImage>> images =
+        LoadLabelledFolder(folder, static_cast<int>(flags.GetInt("label-class")),
+                           static_cast<int>(flags.GetInt("label-classes")), static_cast<int>(max_side));
+    if (!images.ok()) {
+      std::cerr << "train-detector: " << images.status().message() << "\n";
+      return 1;
+    }
+    for (auto& image : *images) {
+      positive_images.push_back(std::move(image));
+      copies_of_image.push_back(static_cast<int>(folder_copies));
+    }
+  }
+  for (const std::string& folder : flags.GetStrings("negatives")) {
+    StatusOr<std::vector<LabelledImage>> images = LoadImageFolder(folder, static_cast<int>(max_side));
+    if (!images.ok()) {
+      std::cerr << "train-detector: " << images.status().message() << "\n";
+      return 1;
+    }
+    for (auto& image : *images) negative_images.push_back(std::move(image));
+  }
+
+  AugmentationOptions augmentation;
+  augmentation.jittered_copies = static_cast<int>(copies);
+  std::vector<cv::Mat> positives;
+  int boxes = 0, small_boxes = 0;
+  const int min_box_side = std::min(window->width, window->height) / 2;
+  for (std::size_t i = 0; i < positive_images.size(); ++i) {
+    std::mt19937_64 rng(options.seed * 1000003ull + i);
+    augmentation.jittered_copies = copies_of_image[i];
+    for (const cv::Rect2d& box : positive_images[i].boxes) {
+      ++boxes;
+      if (box.width < min_box_side || box.height < min_box_side) {
+        ++small_boxes;  // too small to show what the window must learn
+        continue;
+      }
+      for (cv::Mat& sample : MakePositiveSamples(positive_images[i].prepared.grey, box, *window, augmentation, rng)) {
+        positives.push_back(std::move(sample));
+      }
+    }
+  }
+  if (boxes == 0) {
+    std::cerr << "train-detector: the positives folders hold no labelled box\n";
+    return 1;
+  }
+  std::vector<BackgroundImage> backgrounds;
+  for (const LabelledImage& image : negative_images) backgrounds.push_back({image.path, image.prepared.grey, {}});
+  if (!flags.GetBool("no-masked-negatives")) {
+    for (const LabelledImage& image : positive_images) {
+      BackgroundImage background{image.path, image.prepared.grey, {}};
+      for (const cv::Rect2d& box : image.boxes) {
+        // Masked generously: a window over part of the object is not a background either.
+        background.object_boxes.push_back(cv::Rect(BoxAtWindowAspect(box, *window)));
+      }
+      backgrounds.push_back(std::move(background));
+    }
+  }
+  if (backgrounds.empty()) {
+    std::cerr << "train-detector: no images to mine negatives from (give --negatives)\n";
+    return 1;
+  }
+  std::cerr << "train-detector: " << boxes << " boxes in " << positive_images.size() << " images (" << small_boxes
+            << " smaller than " << min_box_side << " px left out) -> " << positives.size() << " positive samples; "
+            << backgrounds.size() << " background images\n";
+
+  ThreadPool pool(static_cast<int>(threads));
+  const ParallelFor parallel_for = [&pool](int count, const std::function<void(int)>& body) { pool.For(count, body); };
+  StatusOr<TrainingResult> result = TrainLbpCascade(positives, backgrounds, options, parallel_for, [](const StageReport& r) {
+    std::fprintf(stderr,
+                 "stage %2d: hit rate %.4f, false alarm %.4f, %3d features, %d positives, %d negatives "
+                 "(background windows accepted before it: %.3g), %.1f s\n",
+                 r.stage, r.hit_rate, r.false_alarm, r.weak_count, r.positives, r.negatives, r.acceptance_before,
+                 r.seconds);
+  });
+  if (!result.ok()) {
+    std::cerr << "train-detector: " << result.status().message() << "\n";
+    return 1;
+  }
+  {
+    std::ofstream out(flags.GetString("out"), std::ios::binary);
+    out << ToOpenCvXml(result->cascade);
+    if (!out) {
+      std::cerr << "train-detector: " << flags.GetString("out") << ": cannot write\n";
+      return 1;
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  double false_alarm = 1.0;
+  for (const StageReport& r : result->stages) false_alarm *= r.false_alarm;
+  int weak = 0;
+  for (const LbpStage& stage : result->cascade.stages) weak += static_cast<int>(stage.stumps.size());
+  nlohmann::json summary = {{"class", class_name},
+                            {"out", flags.GetString("out")},
+                            {"window", {window->width, window->height}},
+                            {"stages", result->cascade.stages.size()},
+                            {"weak_classifiers", weak},
+                            {"boxes", boxes},
+                            {"positive_samples", positives.size()},
+                            {"background_images", backgrounds.size()},
+                            {"training_false_alarm_product", false_alarm},
+                            {"stopped", result->stop_reason},
+                            {"seed", options.seed},
+                            {"threads", pool.size()},
+                            {"seconds", seconds}};
+  std::cout << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  return 0;
+}
+
+}  // namespace richmap::cli

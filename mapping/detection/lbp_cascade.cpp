@@ -1,0 +1,169 @@
+#include "mapping/detection/lbp_cascade.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+namespace richmap {
+
+std::vector<LbpFeature> AllLbpFeatures(int window_width, int window_height) {
+  std::vector<LbpFeature> features;
+  for (int block_width = 1; 3 * block_width <= window_width; ++block_width) {
+    for (int block_height = 1; 3 * block_height <= window_height; ++block_height) {
+      for (int y = 0; y + 3 * block_height <= window_height; ++y) {
+        for (int x = 0; x + 3 * block_width <= window_width; ++x) {
+          features.push_back({x, y, block_width, block_height});
+        }
+      }
+    }
+  }
+  return features;
+}
+
+int LbpCode(const cv::Mat& integral, const LbpFeature& f, int x0, int y0) {
+  // The 4x4 corner points of the 3x3 blocks; p[j][i] is column i, row j.
+  int p[4][4];
+  for (int j = 0; j < 4; ++j) {
+    const int* row = integral.ptr<int>(y0 + f.y + j * f.block_height);
+    for (int i = 0; i < 4; ++i) p[j][i] = row[x0 + f.x + i * f.block_width];
+  }
+  auto block = [&](int i, int j) { return p[j][i] - p[j][i + 1] - p[j + 1][i] + p[j + 1][i + 1]; };
+  const int centre = block(1, 1);
+  return (block(0, 0) >= centre ? 128 : 0) | (block(1, 0) >= centre ? 64 : 0) | (block(2, 0) >= centre ? 32 : 0) |
+         (block(2, 1) >= centre ? 16 : 0) | (block(2, 2) >= centre ? 8 : 0) | (block(1, 2) >= centre ? 4 : 0) |
+         (block(0, 2) >= centre ? 2 : 0) | (block(0, 1) >= centre ? 1 : 0);
+}
+
+CascadeVerdict EvaluateWindow(const LbpCascade& cascade, const cv::Mat& integral, int x0, int y0) {
+  CascadeVerdict verdict;
+  for (const LbpStage& stage : cascade.stages) {
+    double sum = 0.0;
+    for (const LbpStump& stump : stage.stumps) {
+      sum += stump.Value(LbpCode(integral, cascade.features[stump.feature], x0, y0));
+    }
+    verdict.last_sum = sum;
+    if (sum < EffectiveThreshold(stage.threshold)) return verdict;
+    ++verdict.stages_passed;
+  }
+  return verdict;
+}
+
+namespace {
+
+// Round-trips a float through text exactly (9 significant digits).
+std::string FloatText(double value) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.9e", value);
+  return buffer;
+}
+
+}  // namespace
+
+std::string ToOpenCvXml(const LbpCascade& cascade) {
+  // Only the features some stump uses are written, renumbered in order of first use.
+  std::map<int, int> renumbered;
+  std::vector<int> used;
+  for (const LbpStage& stage : cascade.stages) {
+    for (const LbpStump& stump : stage.stumps) {
+      if (renumbered.emplace(stump.feature, static_cast<int>(used.size())).second) used.push_back(stump.feature);
+    }
+  }
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n"
+         "<!-- MB-LBP cascade written by richmap train-detector; loads in OpenCV's cv::CascadeClassifier. -->\n"
+         "<opencv_storage>\n<cascade>\n"
+         "  <stageType>BOOST</stageType>\n  <featureType>LBP</featureType>\n"
+      << "  <height>" << cascade.window_height << "</height>\n  <width>" << cascade.window_width << "</width>\n"
+      << "  <stageParams>\n    <boostType>GAB</boostType>\n"
+      << "    <minHitRate>" << FloatText(cascade.training.min_hit_rate) << "</minHitRate>\n"
+      << "    <maxFalseAlarm>" << FloatText(cascade.training.max_false_alarm) << "</maxFalseAlarm>\n"
+      << "    <weightTrimRate>" << FloatText(cascade.training.weight_trim_rate) << "</weightTrimRate>\n"
+      << "    <maxDepth>1</maxDepth>\n    <maxWeakCount>" << cascade.training.max_weak_count
+      << "</maxWeakCount></stageParams>\n"
+      << "  <featureParams>\n    <maxCatCount>256</maxCatCount>\n    <featSize>1</featSize></featureParams>\n"
+      << "  <stageNum>" << cascade.stages.size() << "</stageNum>\n  <stages>\n";
+  for (std::size_t s = 0; s < cascade.stages.size(); ++s) {
+    const LbpStage& stage = cascade.stages[s];
+    out << "    <!-- stage " << s << " -->\n    <_>\n      <maxWeakCount>" << stage.stumps.size()
+        << "</maxWeakCount>\n      <stageThreshold>" << FloatText(stage.threshold)
+        << "</stageThreshold>\n      <weakClassifiers>\n";
+    for (const LbpStump& stump : stage.stumps) {
+      out << "        <_>\n          <internalNodes>\n            0 -1 " << renumbered.at(stump.feature);
+      for (std::uint32_t word : stump.left_codes) out << ' ' << static_cast<std::int32_t>(word);
+      out << "</internalNodes>\n          <leafValues>\n            " << FloatText(stump.left_value) << ' '
+          << FloatText(stump.right_value) << "</leafValues></_>\n";
+    }
+    out << "      </weakClassifiers></_>\n";
+  }
+  out << "  </stages>\n  <features>\n";
+  for (int index : used) {
+    const LbpFeature& f = cascade.features[index];
+    out << "    <_>\n      <rect>\n        " << f.x << ' ' << f.y << ' ' << f.block_width << ' ' << f.block_height
+        << "</rect></_>\n";
+  }
+  out << "  </features>\n</cascade>\n</opencv_storage>\n";
+  return out.str();
+}
+
+StatusOr<LbpCascade> FromOpenCvXml(const std::string& xml_text) {
+  if (xml_text.find("<cascade") == std::string::npos) return Status::Error("not an OpenCV cascade: no <cascade> node");
+  LbpCascade cascade;
+  try {
+    cv::FileStorage storage(xml_text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    if (!storage.isOpened()) return Status::Error("not readable as OpenCV XML");
+    const cv::FileNode root = storage["cascade"];
+    if (root.empty()) return Status::Error("not an OpenCV cascade: no <cascade> node");
+    if (static_cast<std::string>(root["featureType"]) != "LBP") return Status::Error("not an LBP cascade (featureType)");
+    if (static_cast<std::string>(root["stageType"]) != "BOOST") return Status::Error("not a boosted cascade (stageType)");
+    cascade.window_width = static_cast<int>(root["width"]);
+    cascade.window_height = static_cast<int>(root["height"]);
+    if (cascade.window_width < 3 || cascade.window_height < 3 || cascade.window_width > 512 ||
+        cascade.window_height > 512) {
+      return Status::Error("window size out of 3..512");
+    }
+    const cv::FileNode features = root["features"];
+    for (const cv::FileNode& node : features) {
+      std::vector<int> rect;
+      node["rect"] >> rect;
+      if (rect.size() != 4) return Status::Error("feature " + std::to_string(cascade.features.size()) + ": rect needs 4 numbers");
+      const LbpFeature f{rect[0], rect[1], rect[2], rect[3]};
+      if (f.x < 0 || f.y < 0 || f.block_width < 1 || f.block_height < 1 ||
+          f.x + 3 * f.block_width > cascade.window_width || f.y + 3 * f.block_height > cascade.window_height) {
+        return Status::Error("feature " + std::to_string(cascade.features.size()) + ": does not fit the window");
+      }
+      cascade.features.push_back(f);
+    }
+    const cv::FileNode stages = root["stages"];
+    if (stages.empty()) return Status::Error("no stages");
+    for (const cv::FileNode& stage_node : stages) {
+      LbpStage stage;
+      stage.threshold = static_cast<float>(stage_node["stageThreshold"]);
+      for (const cv::FileNode& weak : stage_node["weakClassifiers"]) {
+        std::vector<int> nodes;
+        std::vector<float> leaves;
+        weak["internalNodes"] >> nodes;
+        weak["leafValues"] >> leaves;
+        if (nodes.size() != 11 || leaves.size() != 2) return Status::Error("stage " + std::to_string(cascade.stages.size()) + ": not a stump of 256 categories");
+        LbpStump stump;
+        stump.feature = nodes[2];
+        if (stump.feature < 0 || stump.feature >= static_cast<int>(cascade.features.size())) {
+          return Status::Error("stage " + std::to_string(cascade.stages.size()) + ": feature index out of range");
+        }
+        for (int k = 0; k < 8; ++k) stump.left_codes[k] = static_cast<std::uint32_t>(nodes[3 + k]);
+        stump.left_value = leaves[0];
+        stump.right_value = leaves[1];
+        stage.stumps.push_back(stump);
+      }
+      if (stage.stumps.empty()) return Status::Error("stage " + std::to_string(cascade.stages.size()) + ": no weak classifiers");
+      cascade.stages.push_back(std::move(stage));
+    }
+  } catch (const cv::Exception& e) {
+    return Status::Error(std::string("cannot read the cascade: ") + e.what());
+  } catch (const std::exception& e) {
+    return Status::Error(std::string("cannot read the cascade: ") + e.what());
+  }
+  return cascade;
+}
+
+}  // namespace richmap
