@@ -85,10 +85,9 @@ StatusOr<std::vector<LabelledImage>> LoadLabelledImages(const std::string& image
           return Status::Error(where + "unknown class " + std::to_string(box.class_id) + " (the set has " +
                                std::to_string(class_count) + ", --label-classes)");
         }
-        if (box.class_id != label_class) continue;
         StatusOr<cv::Rect2d> pixels = YoloBoxPixels(box, image->prepared.grey.cols, image->prepared.grey.rows);
         if (!pixels.ok()) return Status::Error(where + pixels.status().message());
-        image->boxes.push_back(*pixels);
+        (box.class_id == label_class ? image->boxes : image->other_boxes).push_back(*pixels);
       }
     }
     images.push_back(std::move(*image));

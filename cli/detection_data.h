@@ -18,7 +18,8 @@ struct LabelledImage {
   std::string path;
   cv::Size original_size;
   PreparedImage prepared;
-  std::vector<cv::Rect2d> boxes;  // pixels of prepared.grey
+  std::vector<cv::Rect2d> boxes;        // the object's, pixels of prepared.grey
+  std::vector<cv::Rect2d> other_boxes;  // the set's other classes
 };
 
 // The image files of a folder (jpg, jpeg, png, bmp, tif, tiff; any case), sorted by name.

@@ -51,16 +51,7 @@ DetectionWorkerCounters DetectionWorker::counters() const {
 
 std::pair<int, int> DetectionWorker::Band(const CameraFrame& frame, const std::optional<LaserScan>& scan) const {
   if (!projector_ || !scan) return {0, frame.height};
-  double top = 1e9, bottom = -1e9;
-  for (const ProjectedBeam& beam : projector_->Project(*scan)) {
-    if (!beam.visible) continue;
-    top = std::min(top, beam.pixel.y());
-    bottom = std::max(bottom, beam.pixel.y());
-  }
-  if (top > bottom) return {0, frame.height};  // no beam in view: nothing to fuse, search it all
-  const double margin = options_.band_margin_fraction * frame.height;
-  return {static_cast<int>(std::floor(std::max(0.0, top - margin))),
-          static_cast<int>(std::ceil(std::min<double>(frame.height, bottom + margin)))};
+  return LaserBandRows(projector_->Project(*scan), frame.height, options_.band_margin_fraction);
 }
 
 void DetectionWorker::Run() {

@@ -25,8 +25,8 @@
 namespace richmap::cli {
 
 struct DetectionWorkerOptions {
-  double min_interval_seconds = 0.1;   // at most 10 detections a second
-  double band_margin_fraction = 0.3;   // of the image height, above and below the beams' rows
+  double min_interval_seconds = 0.2;   // at most 5 detections a second: half a core (docs/benchmarks.md)
+  double band_margin_fraction = kDetectionBandMarginFraction;
   double max_scan_age_seconds = 0.2;   // an older scan does not choose the band
 };
 

@@ -27,6 +27,7 @@ StatusOr<std::shared_ptr<ObjectDetector>> LoadCascade(ObjectClass object_class, 
   if (!xml.ok()) return xml.status();
   CascadeDetectorOptions options;
   options.min_neighbors = min_neighbors;
+  options.scale_factor = kLiveDetectorScaleFactor;
   StatusOr<std::unique_ptr<CascadeDetector>> detector = CascadeDetector::FromXml(*xml, object_class, options);
   if (!detector.ok()) return Status::Error(path + ": " + detector.status().message());
   return std::shared_ptr<ObjectDetector>(std::move(detector).value());

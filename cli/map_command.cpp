@@ -78,7 +78,7 @@ int RunMap(const std::vector<std::string>& args) {
   const bool progress = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   double first_stamp = -1, last_stamp = 0;
-  std::uint64_t messages = 0, refused = 0;
+  std::uint64_t messages = 0, refused = 0, frames_without_pixels = 0;
   // Streamed: a log with camera frames is hundreds of MB; only the frames of the last second stay.
   while (true) {
     StatusOr<std::optional<SensorMessage>> next = (*reader)->Next();
@@ -91,7 +91,11 @@ int RunMap(const std::vector<std::string>& args) {
     ++messages;
     if (auto* frame = std::get_if<CameraFrame>(&m); frame && fusion->detections != DetectionSource::kGroundTruth) {
       // Boxes a log carries (the simulator's truth) are used only when asked for; the cascades
-      // look at the pixels instead.
+      // look at the pixels instead, and a frame without pixels has nothing to show them.
+      if (!frame->jpeg || fusion->detections == DetectionSource::kNone) {
+        frames_without_pixels += frame->jpeg ? 0 : 1;
+        continue;
+      }
       frame->has_detections = false;
       frame->detections.clear();
     }
@@ -111,6 +115,10 @@ int RunMap(const std::vector<std::string>& args) {
   mapper.Flush();
   if (progress) std::fprintf(stderr, "\n");
   for (const auto& e : (*reader)->errors()) std::cerr << "map: skipped " << e << "\n";
+  if (frames_without_pixels > 0) {
+    std::cerr << "map: " << frames_without_pixels << " camera frames hold boxes but no image, so the cascades had "
+              << "nothing to look at; --detections ground-truth maps the boxes the log carries\n";
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (mapper.slam().statistics().processed == 0) {
     std::cerr << "map: " << log_path << ": no scan could be mapped\n";

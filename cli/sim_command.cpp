@@ -37,6 +37,8 @@ Status WriteLabelledFrame(const std::string& dir, const std::string& world, std:
   for (const Detection& d : boxes) {
     const cv::Rect2d b = d.box_pixels & cv::Rect2d(0, 0, frame.width, frame.height);
     if (b.width < min_box_pixels || b.height < min_box_pixels) continue;
+    // An object cut by the frame's edge is not what a whole window of it looks like.
+    if (b.x < 1 || b.y < 1 || b.x + b.width > frame.width - 1 || b.y + b.height > frame.height - 1) continue;
     const int class_id = d.object_class == ObjectClass::kGasCylinder ? 0 : 1;
     labels << class_id << ' ' << (b.x + b.width / 2) / frame.width << ' ' << (b.y + b.height / 2) / frame.height << ' '
            << b.width / frame.width << ' ' << b.height / frame.height << "\n";

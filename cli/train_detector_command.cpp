@@ -6,6 +6,8 @@
 #include <iostream>
 #include <random>
 
+#include <opencv2/core.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
@@ -42,6 +44,9 @@ int RunTrainDetector(const std::vector<std::string>& args) {
                    "                            copies instead of --copies (to weigh a small set from the robot's own place)",
                    true);
   flags.StringList("negatives", "a folder of images without the object (repeat for several)");
+  flags.StringList("hard-negatives",
+                   "a folder with images/ and labels/ whose boxes, of any class, are things not to take for\n"
+                   "                            the object (another set's objects); the positives' boxes of other classes are too");
   flags.String("out", "", "the cascade XML to write", true);
   flags.String("window", "20x40", "detection window, WIDTHxHEIGHT pixels (the thesis: 30x64)");
   flags.Int("stages", 20, "most stages to train");
@@ -128,7 +133,8 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   AugmentationOptions augmentation;
   augmentation.jittered_copies = static_cast<int>(copies);
   std::vector<cv::Mat> positives;
-  int boxes = 0, small_boxes = 0;
+  int boxes = 0, small_boxes = 0, flat_samples = 0;
+  constexpr double kMinSampleContrast = 6.0;  // grey levels of standard deviation
   const int min_box_side = std::min(window->width, window->height) / 2;
   for (std::size_t i = 0; i < positive_images.size(); ++i) {
     std::mt19937_64 rng(options.seed * 1000003ull + i);
@@ -140,16 +146,53 @@ int RunTrainDetector(const std::vector<std::string>& args) {
         continue;
       }
       for (cv::Mat& sample : MakePositiveSamples(positive_images[i].prepared.grey, box, *window, augmentation, rng)) {
+        // A window without contrast gives every LBP code 255, as a bare wall does: no stage could
+        // keep it without keeping every wall.
+        cv::Scalar mean, deviation;
+        cv::meanStdDev(sample, mean, deviation);
+        if (deviation[0] < kMinSampleContrast) {
+          ++flat_samples;
+          continue;
+        }
         positives.push_back(std::move(sample));
       }
     }
   }
+  // Things that are not the object but look most like it: other classes' boxes, jittered alike.
+  std::vector<cv::Mat> hard_negatives;
+  std::vector<LabelledImage> hard_images;
+  for (const std::string& folder : flags.GetStrings("hard-negatives")) {
+    StatusOr<std::vector<LabelledImage>> images = LoadLabelledFolder(folder, 0, 1 << 20, static_cast<int>(max_side));
+    if (!images.ok()) {
+      std::cerr << "train-detector: " << images.status().message() << "\n";
+      return 1;
+    }
+    for (auto& image : *images) {
+      image.other_boxes.insert(image.other_boxes.end(), image.boxes.begin(), image.boxes.end());
+      image.boxes.clear();
+      hard_images.push_back(std::move(image));
+    }
+  }
+  AugmentationOptions hard_augmentation;
+  hard_augmentation.jittered_copies = 2;
+  auto add_hard = [&](const LabelledImage& image, std::mt19937_64& rng) {
+    for (const cv::Rect2d& box : image.other_boxes) {
+      if (box.width < min_box_side || box.height < min_box_side) continue;
+      for (cv::Mat& sample : MakePositiveSamples(image.prepared.grey, box, *window, hard_augmentation, rng)) {
+        hard_negatives.push_back(std::move(sample));
+      }
+    }
+  };
+  std::mt19937_64 hard_rng(options.seed * 7777ull + 1);
+  for (const LabelledImage& image : positive_images) add_hard(image, hard_rng);
+  for (const LabelledImage& image : hard_images) add_hard(image, hard_rng);
   if (boxes == 0) {
     std::cerr << "train-detector: the positives folders hold no labelled box\n";
     return 1;
   }
   std::vector<BackgroundImage> backgrounds;
   for (const LabelledImage& image : negative_images) backgrounds.push_back({image.path, image.prepared.grey, {}});
+  for (const LabelledImage& image : hard_images) backgrounds.push_back({image.path, image.prepared.grey, {}});
   if (!flags.GetBool("no-masked-negatives")) {
     for (const LabelledImage& image : positive_images) {
       BackgroundImage background{image.path, image.prepared.grey, {}};
@@ -165,12 +208,14 @@ int RunTrainDetector(const std::vector<std::string>& args) {
     return 1;
   }
   std::cerr << "train-detector: " << boxes << " boxes in " << positive_images.size() << " images (" << small_boxes
-            << " smaller than " << min_box_side << " px left out) -> " << positives.size() << " positive samples; "
-            << backgrounds.size() << " background images\n";
+            << " smaller than " << min_box_side << " px left out) -> " << positives.size() << " positive samples ("
+            << flat_samples << " without contrast left out); "
+            << backgrounds.size() << " background images, " << hard_negatives.size()
+            << " hard negatives from other objects' boxes\n";
 
   ThreadPool pool(static_cast<int>(threads));
   const ParallelFor parallel_for = [&pool](int count, const std::function<void(int)>& body) { pool.For(count, body); };
-  StatusOr<TrainingResult> result = TrainLbpCascade(positives, backgrounds, options, parallel_for, [](const StageReport& r) {
+  StatusOr<TrainingResult> result = TrainLbpCascade(positives, hard_negatives, backgrounds, options, parallel_for, [](const StageReport& r) {
     std::fprintf(stderr,
                  "stage %2d: hit rate %.4f, false alarm %.4f, %3d features, %d positives, %d negatives "
                  "(background windows accepted before it: %.3g), %.1f s\n",
@@ -202,6 +247,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
                             {"boxes", boxes},
                             {"positive_samples", positives.size()},
                             {"background_images", backgrounds.size()},
+                            {"hard_negatives", hard_negatives.size()},
                             {"training_false_alarm_product", false_alarm},
                             {"stopped", result->stop_reason},
                             {"seed", options.seed},

@@ -152,6 +152,10 @@ add_test(NAME "mutated logs through richmap slam and map: none aborts, hangs or 
   COMMAND ${CMAKE_COMMAND} -DRICHMAP=$<TARGET_FILE:richmap> -DTORTURE=$<TARGET_FILE:log_torture>
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/torture -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/torture_logs.cmake)
 set_tests_properties("mutated logs through richmap slam and map: none aborts, hangs or passes 1 GiB" PROPERTIES TIMEOUT 900)
+add_test(NAME "train-detector and detect: bad images, labels, folders and models are named errors; a small model trains and detects"
+  COMMAND ${CMAKE_COMMAND} -DRICHMAP=$<TARGET_FILE:richmap> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/detector_bad_input -DSOURCE=${CMAKE_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/detector_bad_input.cmake)
+set_tests_properties("train-detector and detect: bad images, labels, folders and models are named errors; a small model trains and detects" PROPERTIES TIMEOUT 600)
 add_test(NAME "a pose of 1e308 and a stamp of 1e12 s are refused with their line, and the map is as without them"
   COMMAND ${CMAKE_COMMAND} -DRICHMAP=$<TARGET_FILE:richmap> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/implausible
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/implausible_lines.cmake)

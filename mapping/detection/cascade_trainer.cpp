@@ -304,6 +304,7 @@ StageOutcome TrainStage(const std::vector<LbpFeature>& features, const std::vect
 }  // namespace
 
 StatusOr<TrainingResult> TrainLbpCascade(const std::vector<cv::Mat>& positives,
+                                         const std::vector<cv::Mat>& hard_negatives,
                                          const std::vector<BackgroundImage>& backgrounds,
                                          const CascadeTrainerOptions& options, const ParallelFor& parallel_for,
                                          const std::function<void(const StageReport&)>& progress) {
@@ -319,6 +320,13 @@ StatusOr<TrainingResult> TrainLbpCascade(const std::vector<cv::Mat>& positives,
     return Status::Error("only " + std::to_string(positives.size()) + " positive samples; at least " +
                          std::to_string(kMinimumPositives) + " are needed");
   }
+  for (std::size_t i = 0; i < hard_negatives.size(); ++i) {
+    if (hard_negatives[i].type() != CV_8UC1 || hard_negatives[i].size() != window) {
+      return Status::Error("hard negative " + std::to_string(i) + ": not an 8-bit grey image of the window's size");
+    }
+  }
+  std::vector<cv::Mat> hard_integrals(hard_negatives.size());
+  for (std::size_t i = 0; i < hard_negatives.size(); ++i) cv::integral(hard_negatives[i], hard_integrals[i], CV_32S);
   for (const BackgroundImage& background : backgrounds) {
     if (background.grey.type() != CV_8UC1) return Status::Error(background.name + ": background is not an 8-bit grey image");
   }
@@ -351,7 +359,12 @@ StatusOr<TrainingResult> TrainLbpCascade(const std::vector<cv::Mat>& positives,
       result.stop_reason = "the cascade keeps only " + std::to_string(positive_count) + " positives";
       break;
     }
-    const int wanted = options.negatives_per_stage > 0 ? options.negatives_per_stage : positive_count;
+    const int wanted_total = options.negatives_per_stage > 0 ? options.negatives_per_stage : positive_count;
+    std::vector<const cv::Mat*> hard;
+    for (std::size_t i = 0; i < hard_negatives.size() && static_cast<int>(hard.size()) < wanted_total / 2; ++i) {
+      if (EvaluateWindow(cascade, hard_integrals[i], 0, 0).accepted(cascade)) hard.push_back(&hard_negatives[i]);
+    }
+    const int wanted = wanted_total - static_cast<int>(hard.size());
     MiningOutcome mined = MineNegatives(cascade, levels, wanted, options.max_windows_tried_per_stage,
                                         options.seed + 7919ull * static_cast<std::uint64_t>(stage_index), parallel_for);
     const double acceptance = mined.tried > 0 ? static_cast<double>(mined.accepted) / mined.tried : 0.0;
@@ -362,7 +375,8 @@ StatusOr<TrainingResult> TrainLbpCascade(const std::vector<cv::Mat>& positives,
       break;
     }
     for (const cv::Mat& window_image : mined.windows) samples.push_back(&window_image);
-    const int negative_count = static_cast<int>(mined.windows.size());
+    samples.insert(samples.end(), hard.begin(), hard.end());
+    const int negative_count = static_cast<int>(mined.windows.size() + hard.size());
     const std::vector<std::uint8_t> codes = CodeTable(cascade.features, samples, parallel_for);
     StageOutcome stage = TrainStage(cascade.features, codes, positive_count, negative_count, options, parallel_for);
     if (stage.stage.stumps.empty()) {

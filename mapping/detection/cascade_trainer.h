@@ -65,8 +65,12 @@ struct TrainingResult {
   std::string stop_reason;
 };
 
-// positives: window-sized CV_8UC1 samples. progress: called after each stage (may be empty).
+// positives: window-sized CV_8UC1 samples. hard_negatives: window-sized samples of what must
+// not be taken for the object (another class's objects): every stage trains on those the
+// cascade still accepts, up to half its negatives, besides the mined ones. progress: called
+// after each stage (may be empty).
 StatusOr<TrainingResult> TrainLbpCascade(const std::vector<cv::Mat>& positives,
+                                         const std::vector<cv::Mat>& hard_negatives,
                                          const std::vector<BackgroundImage>& backgrounds,
                                          const CascadeTrainerOptions& options, const ParallelFor& parallel_for,
                                          const std::function<void(const StageReport&)>& progress);

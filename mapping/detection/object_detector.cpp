@@ -37,6 +37,9 @@ StatusOr<std::unique_ptr<CascadeDetector>> CascadeDetector::FromXml(const std::s
                                                                     const CascadeDetectorOptions& options) {
   if (Status s = options.Validate(); !s.ok()) return s;
   if (object_class == ObjectClass::kNone) return Status::Error("detector: a cascade must detect a class");
+  if (xml_text.find("<cascade") == std::string::npos) {
+    return Status::Error("detector: not an OpenCV cascade (XML with a <cascade> node)");
+  }
   std::unique_ptr<CascadeDetector> detector(new CascadeDetector(object_class, options));
   try {
     cv::FileStorage storage(xml_text, cv::FileStorage::READ | cv::FileStorage::MEMORY);

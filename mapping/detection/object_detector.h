@@ -31,6 +31,12 @@ class ObjectDetector {
   virtual StatusOr<std::vector<Detection>> Detect(const cv::Mat& bgr) = 0;
 };
 
+// The ratio between the scales the live path searches. 1.25 runs 1280x720 at 33 frames a
+// second on one core (laser band) but, in the warehouse, splits two propane cylinders into two
+// instances each and misses one object; 1.1 keeps every object one instance, at 11 frames a
+// second (docs/benchmarks.md), which is why the live worker detects 5 frames a second.
+constexpr double kLiveDetectorScaleFactor = 1.1;
+
 struct CascadeDetectorOptions {
   double scale_factor = 1.1;
   int min_neighbors = 3;

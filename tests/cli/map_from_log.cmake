@@ -7,7 +7,7 @@ execute_process(COMMAND "${RICHMAP}" sim --world warehouse --duration 20 --seed 
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "richmap sim failed (${rc}): ${err}")
 endif()
-execute_process(COMMAND "${RICHMAP}" map --log "${OUT}/w.log" --calibration "${OUT}/w.calibration.yaml" --particles 8
+execute_process(COMMAND "${RICHMAP}" map --log "${OUT}/w.log" --calibration "${OUT}/w.calibration.yaml" --detections ground-truth --particles 8
                         --out-map "${OUT}/w"
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

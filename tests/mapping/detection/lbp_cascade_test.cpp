@@ -1,5 +1,6 @@
 #include "mapping/detection/lbp_cascade.h"
 
+#include <fstream>
 #include <random>
 #include <set>
 #include <sstream>
@@ -71,7 +72,7 @@ TrainingResult TrainSmall(cv::Size window, int stages) {
   options.window_height = window.height;
   options.stages = stages;
   options.max_weak_per_stage = 20;
-  StatusOr<TrainingResult> result = TrainLbpCascade(set.positives, set.backgrounds, options, SequentialFor, {});
+  StatusOr<TrainingResult> result = TrainLbpCascade(set.positives, {}, set.backgrounds, options, SequentialFor, {});
   REQUIRE(result.ok());
   return *result;
 }
@@ -178,14 +179,14 @@ TEST_CASE("Training stops with a reason when the positives are too few or the wi
   CascadeTrainerOptions options;
   options.window_width = 12;
   options.window_height = 24;
-  CHECK_THAT(TrainLbpCascade(few, backgrounds, options, SequentialFor, {}).status().message(),
+  CHECK_THAT(TrainLbpCascade(few, {}, backgrounds, options, SequentialFor, {}).status().message(),
              Catch::Contains("at least 20 are needed"));
   std::vector<cv::Mat> enough(30, cv::Mat(24, 12, CV_8UC1, cv::Scalar(100)));
   std::vector<BackgroundImage> tiny = {{"tiny", cv::Mat(10, 10, CV_8UC1, cv::Scalar(0)), {}}};
-  CHECK_THAT(TrainLbpCascade(enough, tiny, options, SequentialFor, {}).status().message(),
+  CHECK_THAT(TrainLbpCascade(enough, {}, tiny, options, SequentialFor, {}).status().message(),
              Catch::Contains("as large as the window"));
   std::vector<cv::Mat> wrong(30, cv::Mat(20, 20, CV_8UC1, cv::Scalar(100)));
-  CHECK_THAT(TrainLbpCascade(wrong, backgrounds, options, SequentialFor, {}).status().message(),
+  CHECK_THAT(TrainLbpCascade(wrong, {}, backgrounds, options, SequentialFor, {}).status().message(),
              Catch::Contains("window's size"));
 }
 
@@ -215,6 +216,30 @@ TEST_CASE("YOLO labels: bad lines and boxes outside the image are named", "[mapp
   REQUIRE(box.ok());
   CHECK(box->x == Approx(40));
   CHECK(box->height == Approx(20));
+}
+
+}  // namespace
+}  // namespace richmap
+
+namespace richmap {
+namespace {
+
+TEST_CASE("Every shipped model loads in stock cv::CascadeClassifier as an LBP cascade, and reads back in ours",
+          "[mapping][detection]") {
+  const std::string dir = std::string(RICHMAP_SOURCE_DIR) + "/models/";
+  for (const char* name : {"fire_extinguisher.xml", "gas_cylinder.xml", "sim_fire_extinguisher.xml", "sim_gas_cylinder.xml"}) {
+    INFO(name);
+    cv::CascadeClassifier opencv;
+    REQUIRE(opencv.load(dir + name));  // OpenCV reads the file itself, unmodified
+    CHECK(opencv.getFeatureType() == 1);  // LBP
+    std::ifstream in(dir + name);
+    std::stringstream text;
+    text << in.rdbuf();
+    StatusOr<LbpCascade> ours = FromOpenCvXml(text.str());
+    REQUIRE(ours.ok());
+    CHECK(opencv.getOriginalWindowSize() == cv::Size(ours->window_width, ours->window_height));
+    CHECK(ours->stages.size() >= 8);
+  }
 }
 
 }  // namespace

@@ -2,24 +2,32 @@
 // SLAM, with detections from the simulator's ground truth (boxes of each object's visible
 // pixels) in place of a trained detector; instances scored against the true objects.
 
+#include <fstream>
+#include <functional>
 #include <map>
+#include <sstream>
 
 #include <catch2/catch.hpp>
 
 #include "drivers/simulator/simulator.h"
 #include "mapping/evaluation/trajectory_metrics.h"
+#include "mapping/detection/object_detector.h"
 #include "mapping/fusion/object_fusion.h"
+#include "mapping/sensor/camera_frame.h"
 #include "mapping/fusion/rich_map.h"
 #include "tests/support/estimate_recorder.h"
 
 namespace richmap {
 namespace {
 
-TEST_CASE("Every object the robot saw becomes one instance near its true position, and none appears elsewhere",
-          "[mapping][fusion][integration]") {
+// Boxes for a frame: the simulator's truth, or a detector run on the frame's pixels.
+using BoxSource = std::function<std::vector<Detection>(const sim::Simulator&, const CameraFrame&,
+                                                       const std::optional<LaserScan>& latest_scan)>;
+
+void CheckWarehouseObjects(const BoxSource& boxes_for, double camera_rate_hz, int min_objects_seen) {
   sim::SimulatorOptions options;
   options.thermal.enabled = false;
-  options.camera.rate_hz = 10.0;  // enough views, a third of the rendering
+  options.camera.rate_hz = camera_rate_hz;
   sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), options, 4);
   SlamOptions slam_options;
   slam_options.particles = 8;
@@ -28,15 +36,17 @@ TEST_CASE("Every object the robot saw becomes one instance near its true positio
   double detections_stamp = -1.0;
   std::map<int, int> views;  // object index -> frames that showed it well
   testing::EstimateRecorder recorder;
+  std::optional<LaserScan> latest_scan;
   while (simulator.now_seconds() < 150.0) {
     for (auto& m : simulator.Step()) {
       if (const auto* frame = std::get_if<CameraFrame>(&m)) {
-        detections = simulator.last_camera_detections();
+        detections = boxes_for(simulator, *frame, latest_scan);
         detections_stamp = frame->stamp_seconds;
         continue;
       }
       const auto* scan = std::get_if<LaserScan>(&m);
       if (scan == nullptr) continue;
+      latest_scan = *scan;
       NodeReadings readings;
       if (std::abs(scan->stamp_seconds - detections_stamp) <= 0.05) {
         const BeamProjector projector(CameraModel(options.camera.intrinsics),
@@ -86,7 +96,56 @@ TEST_CASE("Every object the robot saw becomes one instance near its true positio
     INFO(world.objects[o].id);
     CHECK(matched[static_cast<int>(o)] == 1);  // exactly one instance
   }
-  CHECK(seen >= 3);
+  WARN(seen << " objects seen by laser and camera, each exactly one instance");
+  CHECK(seen >= min_objects_seen);
+}
+
+TEST_CASE("Every object the robot saw becomes one instance near its true position, and none appears elsewhere",
+          "[mapping][fusion][integration]") {
+  // 10 frames a second: enough views, a third of the rendering.
+  CheckWarehouseObjects([](const sim::Simulator& simulator, const CameraFrame&,
+                           const std::optional<LaserScan>&) { return simulator.last_camera_detections(); },
+                        10.0, 6);
+}
+
+TEST_CASE("With the shipped cascades alone, not the simulator's truth, every object seen is one instance in its place",
+          "[mapping][fusion][integration][detection]") {
+  std::vector<std::shared_ptr<ObjectDetector>> cascades;
+  for (const auto& [object_class, file] : {std::pair{ObjectClass::kGasCylinder, "sim_gas_cylinder.xml"},
+                                            std::pair{ObjectClass::kFireExtinguisher, "sim_fire_extinguisher.xml"}}) {
+    std::ifstream in(std::string(RICHMAP_SOURCE_DIR) + "/models/" + file);
+    REQUIRE(in.good());
+    std::stringstream xml;
+    xml << in.rdbuf();
+    CascadeDetectorOptions live;  // as serve runs them
+    live.scale_factor = kLiveDetectorScaleFactor;
+    StatusOr<std::unique_ptr<CascadeDetector>> detector = CascadeDetector::FromXml(xml.str(), object_class, live);
+    REQUIRE(detector.ok());
+    cascades.push_back(std::move(detector).value());
+  }
+  MultiDetector detector(cascades);
+  int frames = 0, with_boxes = 0;
+  CheckWarehouseObjects(
+      [&](const sim::Simulator& simulator, const CameraFrame& frame, const std::optional<LaserScan>& scan) {
+        StatusOr<cv::Mat> bgr = DecodeCameraFrame(frame);
+        REQUIRE(bgr.ok());
+        // Only the band of rows the newest scan's beams land in, as the live worker searches.
+        std::pair<int, int> band{0, bgr->rows};
+        if (scan) {
+          const sim::SimulatorOptions& o = simulator.options();
+          const BeamProjector projector(CameraModel(o.camera.intrinsics),
+                                        BeamProjector::CameraFromLaser(o.camera.mounting, scan->robot_from_laser), {});
+          band = LaserBandRows(projector.Project(*scan), bgr->rows);
+        }
+        StatusOr<std::vector<Detection>> found = DetectInBand(detector, *bgr, band.first, band.second);
+        REQUIRE(found.ok());
+        ++frames;
+        with_boxes += !found->empty();
+        return *found;
+      },
+      5.0, 6);
+  INFO(with_boxes << " of " << frames << " frames had boxes");
+  CHECK(with_boxes > 0);
 }
 
 }  // namespace

@@ -1,0 +1,79 @@
+// detection_bench: how fast the shipped simulator cascades run on the front camera's frames
+// (1280x720), on one core: the whole frame, and the band of rows the laser's beams land in (what
+// the live detection worker searches).
+//   build/bench/detection_bench [MODELS_DIR] [FRAMES] [SCALE_FACTOR] [BAND_MARGIN_FRACTION]
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <opencv2/core.hpp>
+
+#include "drivers/simulator/simulator.h"
+#include "mapping/detection/object_detector.h"
+#include "mapping/fusion/beam_projector.h"
+#include "mapping/sensor/camera_frame.h"
+
+using namespace richmap;
+
+int main(int argc, char** argv) {
+  const std::string models = argc > 1 ? argv[1] : std::string(RICHMAP_SOURCE_DIR) + "/models";
+  const int wanted = argc > 2 ? std::atoi(argv[2]) : 200;
+  CascadeDetectorOptions detector_options;
+  detector_options.scale_factor = kLiveDetectorScaleFactor;
+  if (argc > 3) detector_options.scale_factor = std::atof(argv[3]);
+  const double band_margin = argc > 4 ? std::atof(argv[4]) : kDetectionBandMarginFraction;
+  cv::setNumThreads(0);  // one core: OpenCV runs its loops on the calling thread
+  std::vector<std::shared_ptr<ObjectDetector>> cascades;
+  for (const auto& [object_class, file] : {std::pair{ObjectClass::kGasCylinder, "/sim_gas_cylinder.xml"},
+                                            std::pair{ObjectClass::kFireExtinguisher, "/sim_fire_extinguisher.xml"}}) {
+    std::ifstream in(models + file);
+    std::stringstream xml;
+    xml << in.rdbuf();
+    StatusOr<std::unique_ptr<CascadeDetector>> d = CascadeDetector::FromXml(xml.str(), object_class, detector_options);
+    if (!d.ok()) {
+      std::fprintf(stderr, "%s%s: %s\n", models.c_str(), file, d.status().message().c_str());
+      return 1;
+    }
+    cascades.push_back(std::move(d).value());
+  }
+  MultiDetector detector(cascades);
+  sim::SimulatorOptions options;
+  options.thermal.enabled = false;
+  options.camera.rate_hz = 2.0;
+  sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), options, 1);
+  const RigCalibration rig = sim::TrueCalibration(options);
+  const BeamProjector projector(CameraModel(rig.visible->intrinsics), rig.visible->camera_from_laser, {});
+  std::vector<std::pair<cv::Mat, std::pair<int, int>>> frames;
+  std::optional<LaserScan> scan;
+  while (static_cast<int>(frames.size()) < wanted) {
+    for (const SensorMessage& m : simulator.Step()) {
+      if (const auto* s = std::get_if<LaserScan>(&m)) scan = *s;
+      const auto* frame = std::get_if<CameraFrame>(&m);
+      if (!frame || !scan) continue;
+      StatusOr<cv::Mat> bgr = DecodeCameraFrame(*frame);
+      if (!bgr.ok()) continue;
+      const auto [t, b] = LaserBandRows(projector.Project(*scan), bgr->rows, band_margin);
+      frames.push_back({*bgr, {t, b}});
+    }
+  }
+  auto time = [&](bool band) {
+    std::size_t boxes = 0;
+    double rows = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (const auto& [bgr, rows_band] : frames) {
+      StatusOr<std::vector<Detection>> found =
+          band ? DetectInBand(detector, bgr, rows_band.first, rows_band.second) : detector.Detect(bgr);
+      boxes += found.ok() ? found->size() : 0;
+      rows += band ? rows_band.second - rows_band.first : bgr.rows;
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%-10s %4zu frames 1280x720 (%.0f rows searched on average): %.1f ms/frame, %.1f frames/s on one core, %zu boxes\n",
+                band ? "band" : "full frame", frames.size(), rows / frames.size(), 1000.0 * seconds / frames.size(),
+                frames.size() / seconds, boxes);
+  };
+  std::printf("scale factor %.2f, band margin %.2f of the height\n", detector_options.scale_factor, band_margin);
+  time(false);
+  time(true);
+  return 0;
+}
