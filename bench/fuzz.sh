@@ -37,7 +37,7 @@ printf '| target | seconds | executions | exec/s | coverage (edges) | corpus | f
 for target in "${targets[@]}"; do
   log="$work/$target.log"
   runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{print $2}' | tail -1)
-  rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | awk '{print $2}' | tail -1)
+  rate=$(grep -oE 'stat::average_exec_per_sec: +[0-9]+' "$log" | awk '{print $2}' | tail -1)
   cov=$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | awk '{print $2}')
   corpus=$(find "$work/$target" -type f | wc -l)
   findings=$(find "$work" -maxdepth 1 -type f -name "$target-*" -newer "$work/.start" | wc -l)
