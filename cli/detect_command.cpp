@@ -135,9 +135,7 @@ int RunDetect(const std::vector<std::string>& args) {
     return 1;
   };
   const std::string class_name = flags.GetString("class");
-  ObjectClass object_class = ObjectClass::kNone;
-  if (class_name == ToString(ObjectClass::kFireExtinguisher)) object_class = ObjectClass::kFireExtinguisher;
-  if (class_name == ToString(ObjectClass::kGasCylinder)) object_class = ObjectClass::kGasCylinder;
+  const ObjectClass object_class = ObjectClassFromString(class_name);
   if (object_class == ObjectClass::kNone) return fail("--class must be fire_extinguisher or gas_cylinder");
   CascadeDetectorOptions detector_options;
   detector_options.scale_factor = flags.GetDouble("scale-factor");

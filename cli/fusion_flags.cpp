@@ -74,9 +74,7 @@ StatusOr<FusionSetup> FusionFromFlags(const Flags& flags, std::optional<RigCalib
   for (const std::string& given : flags.GetStrings("cascade")) {
     const std::size_t eq = given.find('=');
     const std::string name = eq == std::string::npos ? "" : given.substr(0, eq);
-    ObjectClass object_class = ObjectClass::kNone;
-    if (name == ToString(ObjectClass::kGasCylinder)) object_class = ObjectClass::kGasCylinder;
-    if (name == ToString(ObjectClass::kFireExtinguisher)) object_class = ObjectClass::kFireExtinguisher;
+    const ObjectClass object_class = ObjectClassFromString(name);
     if (object_class == ObjectClass::kNone || eq + 1 >= given.size()) {
       return Status::Error("--cascade must be gas_cylinder=FILE or fire_extinguisher=FILE, got '" + given + "'");
     }

@@ -64,7 +64,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   if (auto exit_code = flags.ParseForCommand(args)) return *exit_code;
 
   const std::string class_name = flags.GetString("class");
-  if (class_name != ToString(ObjectClass::kFireExtinguisher) && class_name != ToString(ObjectClass::kGasCylinder)) {
+  if (ObjectClassFromString(class_name) == ObjectClass::kNone) {
     std::cerr << "train-detector: --class must be fire_extinguisher or gas_cylinder, got '" << class_name << "'\n";
     return 2;
   }

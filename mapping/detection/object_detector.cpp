@@ -19,6 +19,13 @@ const char* ToString(ObjectClass c) {
   return "unknown";
 }
 
+ObjectClass ObjectClassFromString(const std::string& name) {
+  for (ObjectClass c : {ObjectClass::kGasCylinder, ObjectClass::kFireExtinguisher}) {
+    if (name == ToString(c)) return c;
+  }
+  return ObjectClass::kNone;
+}
+
 Status CascadeDetectorOptions::Validate() const {
   if (!(scale_factor > 1.0 && scale_factor < 2.0)) return Status::Error("detector.scale_factor: must be in (1, 2)");
   if (min_neighbors < 0 || min_neighbors > 50) return Status::Error("detector.min_neighbors: must be 0..50");

@@ -18,6 +18,8 @@ namespace richmap {
 
 enum class ObjectClass : std::uint8_t { kNone = 0, kGasCylinder = 1, kFireExtinguisher = 2 };
 const char* ToString(ObjectClass object_class);
+// "gas_cylinder" or "fire_extinguisher" (as ToString writes them); kNone for anything else.
+ObjectClass ObjectClassFromString(const std::string& name);
 
 struct Detection {
   cv::Rect2d box_pixels;  // x, y of the top-left corner, width, height

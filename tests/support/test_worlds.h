@@ -1,6 +1,8 @@
 #pragma once
 // Small worlds built by hand, whose laser ranges and pixels can be worked out on paper.
 
+#include <initializer_list>
+
 #include "drivers/simulator/world.h"
 
 namespace richmap::testing {
@@ -28,6 +30,38 @@ inline sim::World SquareRoom(double half_size_meters) {
   return world;
 }
 
+// Straight walls, each its own segment.
+struct WallSegment {
+  const char* id;
+  Eigen::Vector2d a, b;
+};
+inline void AddWalls(sim::World* world, std::initializer_list<WallSegment> walls) {
+  for (const WallSegment& w : walls) {
+    sim::Wall wall;
+    wall.id = w.id;
+    wall.points = {w.a, w.b};
+    world->walls.push_back(wall);
+  }
+}
+
+// A green gas cylinder and a red extinguisher (0.1 m x 0.6 m), objects 0 and 1.
+inline void AddCylinderAndExtinguisher(sim::World* world, Eigen::Vector2d cylinder_at, Eigen::Vector2d extinguisher_at) {
+  sim::WorldObject cylinder;
+  cylinder.id = "cylinder";
+  cylinder.kind = sim::ObjectKind::kGasCylinder;
+  cylinder.position_meters = cylinder_at;
+  cylinder.colour = {40, 120, 60};
+  world->objects.push_back(cylinder);
+  sim::WorldObject extinguisher;
+  extinguisher.id = "extinguisher";
+  extinguisher.kind = sim::ObjectKind::kFireExtinguisher;
+  extinguisher.position_meters = extinguisher_at;
+  extinguisher.radius_meters = 0.1;
+  extinguisher.height_meters = 0.6;
+  extinguisher.colour = {200, 20, 20};
+  world->objects.push_back(extinguisher);
+}
+
 // The thesis's experiments in one small room, quickly: a 10 x 6 m room with a free-standing
 // partition in its middle, a gas cylinder and an extinguisher; the robot loops around the
 // partition at 1 m/s (20 s a lap). At t+1 = 25 s the east wall catches fire (20 -> 150 C at
@@ -35,31 +69,9 @@ inline sim::World SquareRoom(double half_size_meters) {
 inline sim::World ChangingRoom() {
   sim::World world;
   world.name = "changing_room";
-  const struct {
-    const char* id;
-    Eigen::Vector2d a, b;
-  } walls[] = {{"south", {-5, -3}, {5, -3}}, {"east", {5, -3}, {5, 3}},       {"north", {5, 3}, {-5, 3}},
-               {"west", {-5, 3}, {-5, -3}},  {"partition", {0, -0.6}, {0, 0.6}}};
-  for (const auto& w : walls) {
-    sim::Wall wall;
-    wall.id = w.id;
-    wall.points = {w.a, w.b};
-    world.walls.push_back(wall);
-  }
-  sim::WorldObject cylinder;
-  cylinder.id = "cylinder";
-  cylinder.kind = sim::ObjectKind::kGasCylinder;
-  cylinder.position_meters = {-3.5, 2.2};
-  cylinder.colour = {40, 120, 60};
-  world.objects.push_back(cylinder);
-  sim::WorldObject extinguisher;
-  extinguisher.id = "extinguisher";
-  extinguisher.kind = sim::ObjectKind::kFireExtinguisher;
-  extinguisher.position_meters = {3.5, -2.2};
-  extinguisher.radius_meters = 0.1;
-  extinguisher.height_meters = 0.6;
-  extinguisher.colour = {200, 20, 20};
-  world.objects.push_back(extinguisher);
+  AddWalls(&world, {{"south", {-5, -3}, {5, -3}}, {"east", {5, -3}, {5, 3}},      {"north", {5, 3}, {-5, 3}},
+                    {"west", {-5, 3}, {-5, -3}}, {"partition", {0, -0.6}, {0, 0.6}}});
+  AddCylinderAndExtinguisher(&world, {-3.5, 2.2}, {3.5, -2.2});
   sim::Event fire;
   fire.time_seconds = 25.0;
   fire.type = sim::Event::Type::kHeat;
@@ -89,31 +101,9 @@ inline sim::World ChangingRoom() {
 inline sim::World AwayAndBack() {
   sim::World world;
   world.name = "away_and_back";
-  const struct {
-    const char* id;
-    Eigen::Vector2d a, b;
-  } walls[] = {{"south", {-12, -2.5}, {12, -2.5}}, {"east", {12, -2.5}, {12, 2.5}},  {"north", {12, 2.5}, {-12, 2.5}},
-               {"west", {-12, 2.5}, {-12, -2.5}},  {"pillar", {-6, 0}, {6, 0}}};
-  for (const auto& w : walls) {
-    sim::Wall wall;
-    wall.id = w.id;
-    wall.points = {w.a, w.b};
-    world.walls.push_back(wall);
-  }
-  sim::WorldObject cylinder;
-  cylinder.id = "cylinder";
-  cylinder.kind = sim::ObjectKind::kGasCylinder;
-  cylinder.position_meters = {-10.6, 1.6};
-  cylinder.colour = {40, 120, 60};
-  world.objects.push_back(cylinder);
-  sim::WorldObject extinguisher;
-  extinguisher.id = "extinguisher";
-  extinguisher.kind = sim::ObjectKind::kFireExtinguisher;
-  extinguisher.position_meters = {10.8, -1.9};
-  extinguisher.radius_meters = 0.1;
-  extinguisher.height_meters = 0.6;
-  extinguisher.colour = {200, 20, 20};
-  world.objects.push_back(extinguisher);
+  AddWalls(&world, {{"south", {-12, -2.5}, {12, -2.5}}, {"east", {12, -2.5}, {12, 2.5}}, {"north", {12, 2.5}, {-12, 2.5}},
+                    {"west", {-12, 2.5}, {-12, -2.5}}, {"pillar", {-6, 0}, {6, 0}}});
+  AddCylinderAndExtinguisher(&world, {-10.6, 1.6}, {10.8, -1.9});
   sim::Event removal;
   removal.time_seconds = 55.0;
   removal.type = sim::Event::Type::kRemoveObject;
