@@ -16,6 +16,7 @@ int RunSlam(const std::vector<std::string>& args);
 int RunMap(const std::vector<std::string>& args);
 int RunTrainDetector(const std::vector<std::string>& args);
 int RunDetect(const std::vector<std::string>& args);
+int RunFakeHokuyo(const std::vector<std::string>& args);
 
 // The simulator options: the built-in defaults, overridden by a config file if given.
 StatusOr<sim::SimulatorOptions> LoadSimulatorOptions(const std::string& config_path);

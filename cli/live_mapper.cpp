@@ -1,17 +1,41 @@
 #include "cli/live_mapper.h"
 
+#include "cli/map_output.h"
+
 namespace richmap::cli {
 
-LiveMapper::LiveMapper(const RichMapperOptions& options, std::shared_ptr<ObjectDetector> detector)
+LiveMapper::LiveMapper(const RichMapperOptions& options, std::shared_ptr<ObjectDetector> detector, bool keep_trajectory)
     : pool_(0),
       mapper_(options, [this](int n, const std::function<void(int)>& body) { pool_.For(n, body); },
-              std::move(detector)) {
+              std::move(detector)),
+      keep_trajectory_(keep_trajectory) {
   thread_ = std::thread([this] { Run(); });
 }
 
-LiveMapper::~LiveMapper() {
+LiveMapper::~LiveMapper() { Finish(); }
+
+void LiveMapper::Finish() {
   queue_.Close();
-  if (thread_.joinable()) thread_.join();
+  if (thread_.joinable()) {
+    thread_.join();
+    mapper_.Flush();  // as `richmap map` ends: the last readings reach the layers
+  }
+}
+
+Status LiveMapper::WriteMap(const std::string& prefix, const std::string& source) const {
+  if (thread_.joinable()) return Status::Error("the mapper is still running");
+  return WriteRichMapFiles(mapper_, prefix, source);
+}
+
+std::vector<std::pair<double, Rigid2>> LiveMapper::Trajectory() const {
+  std::vector<std::pair<double, Rigid2>> out;
+  if (thread_.joinable()) return out;  // still mapping: the trajectory is the mapper thread's
+  const std::vector<Rigid2> nodes = mapper_.slam().BestTrajectory();
+  for (const ScanNode& s : scan_nodes_) {
+    if (s.node_index < 0 || s.node_index >= static_cast<int>(nodes.size())) continue;
+    out.emplace_back(s.stamp_seconds, nodes[static_cast<std::size_t>(s.node_index)] * s.node_from_robot);
+  }
+  return out;
 }
 
 server::SnapshotPtr LiveMapper::Latest() const {
@@ -31,9 +55,16 @@ InputErrors LiveMapper::errors() const {
 
 void LiveMapper::Run() {
   while (std::optional<SensorMessage> message = queue_.Pop()) {
+    if (record_) record_(*message);
     const bool scan = std::holds_alternative<LaserScan>(*message);
     StatusOr<int> processed = mapper_.Add(*message);  // bad input: counted in errors(), map untouched
     const bool changed = processed.ok() && *processed > 0;
+    if (scan && keep_trajectory_ && processed.ok() && mapper_.slam().latest_node_index() >= 0) {
+      const double stamp = std::get<LaserScan>(*message).stamp_seconds;
+      if (scan_nodes_.empty() || scan_nodes_.back().stamp_seconds != stamp) {
+        scan_nodes_.push_back({stamp, mapper_.slam().latest_node_index(), mapper_.slam().latest_node_from_robot()});
+      }
+    }
     if (changed || (scan && !latest_)) Publish();
     std::lock_guard<std::mutex> lock(mutex_);
     pose_ = mapper_.latest_pose();

@@ -5,6 +5,7 @@
 // the latest under a short lock.
 
 #include <atomic>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -19,8 +20,24 @@ namespace richmap::cli {
 class LiveMapper {
  public:
   // `options` must have passed Validate().
-  explicit LiveMapper(const RichMapperOptions& options, std::shared_ptr<ObjectDetector> detector = nullptr);
+  // `keep_trajectory`: remember every scan's node for Trajectory() (memory grows with the run:
+  // for scoring a run, not for a day on the robot).
+  explicit LiveMapper(const RichMapperOptions& options, std::shared_ptr<ObjectDetector> detector = nullptr,
+                      bool keep_trajectory = false);
   ~LiveMapper();
+
+  // Every message the mapper takes is handed to this first (a session recorder), on the
+  // mapper's thread: what is recorded is exactly what was mapped, drops included. Set before
+  // the first Push().
+  void SetRecorder(std::function<void(const SensorMessage&)> record) { record_ = std::move(record); }
+
+  // Maps what is queued, then stops the thread; Push() after it is ignored.
+  void Finish();
+  // After Finish(): the map's files, as `richmap map --out-map` writes them.
+  Status WriteMap(const std::string& prefix, const std::string& source) const;
+  // After Finish(): each scan's pose (stamp, map_from_robot) on the best particle's final
+  // trajectory, as `richmap slam --out-trajectory` writes it.
+  std::vector<std::pair<double, Rigid2>> Trajectory() const;
 
   // From any thread: scans, odometry, thermal frames, camera frames (boxes or pixels).
   void Push(SensorMessage message) { queue_.Push(std::move(message)); }
@@ -47,6 +64,14 @@ class LiveMapper {
   Rigid2 pose_;
   InputErrors errors_;
   std::uint64_t version_ = 0;
+  struct ScanNode {
+    double stamp_seconds;
+    int node_index;
+    Rigid2 node_from_robot;
+  };
+  const bool keep_trajectory_;
+  std::function<void(const SensorMessage&)> record_;
+  std::vector<ScanNode> scan_nodes_;  // mapper thread only, until Finish()
 };
 
 }  // namespace richmap::cli

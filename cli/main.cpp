@@ -16,12 +16,13 @@ surface temperature from a thermal camera, gas bottles and fire extinguishers fr
 visible camera — and serves it live to browsers.
 
 commands:
-  serve    run the live server on the simulator or a replayed log, printing the URL
+  serve    run the live server on the simulator, a replayed log or live devices, printing the URL
   sim      simulate a world and write a CARMEN log and its ground-truth trajectory
   slam     map a CARMEN log offline (RBPF, with or without odometry)
   map      build the rich map (occupancy, temperature, objects) of a log with camera lines offline
   train-detector  train an MB-LBP cascade (OpenCV XML) from labelled photos
   detect   run a cascade on a folder of photos and score it against their labels
+  fake-hokuyo  serve a log's (or the simulator's) scans as a SCIP 2.0 laser, with injected faults
   eval     score a trajectory against relations (Kuemmerle et al. 2009) or a true trajectory
 
 Run `richmap COMMAND --help` for a command's flags.
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     if (command == "map") return richmap::cli::RunMap(args);
     if (command == "train-detector") return richmap::cli::RunTrainDetector(args);
     if (command == "detect") return richmap::cli::RunDetect(args);
+    if (command == "fake-hokuyo") return richmap::cli::RunFakeHokuyo(args);
   } catch (const std::exception& e) {
     std::cerr << "richmap " << command << ": " << e.what() << "\n";
     return 1;

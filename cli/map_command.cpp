@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -12,6 +13,8 @@
 #include "cli/commands.h"
 #include "cli/flags.h"
 #include "cli/fusion_flags.h"
+#include "cli/file_text.h"
+#include "cli/map_output.h"
 #include "cli/peak_memory.h"
 #include "drivers/replay/carmen_reader.h"
 #include "mapping/fusion/rich_mapper.h"
@@ -47,7 +50,18 @@ int RunMap(const std::vector<std::string>& args) {
   options.slam.particles = static_cast<int>(flags.GetInt("particles"));
   options.slam.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
   options.slam.use_odometry = !flags.GetBool("no-odometry");
-  StatusOr<FusionSetup> fusion = FusionFromFlags(flags, std::nullopt, ModelSet::kRealPhotos);
+  // A folder `serve --record` wrote carries its rig's calibration.
+  std::optional<RigCalibration> recorded_calibration;
+  if (const std::string recorded = flags.GetString("log") + "/calibration.yaml";
+      flags.GetString("calibration").empty() && std::filesystem::is_regular_file(recorded)) {
+    StatusOr<RigCalibration> loaded = LoadCalibrationFile(recorded);
+    if (!loaded.ok()) {
+      std::cerr << "map: " << loaded.status().message() << "\n";
+      return 1;
+    }
+    recorded_calibration = *loaded;
+  }
+  StatusOr<FusionSetup> fusion = FusionFromFlags(flags, recorded_calibration, ModelSet::kRealPhotos);
   if (!fusion.ok()) {
     std::cerr << "map: " << fusion.status().message() << "\n";
     return 1;
@@ -126,28 +140,11 @@ int RunMap(const std::vector<std::string>& args) {
   }
 
   const std::string prefix = flags.GetString("out-map");
-  const GridImage occupancy = RenderOccupancy(mapper.best().grid, 205);
-  if (Status s = server::WriteOccupancyMap(occupancy, prefix); !s.ok()) {
+  if (Status s = WriteRichMapFiles(mapper, prefix, log_path); !s.ok()) {
     std::cerr << "map: " << s.message() << "\n";
     return 1;
   }
-  if (Status s = server::WriteRichLayers(occupancy.geometry, mapper.temperature(), mapper.objects(), prefix); !s.ok()) {
-    std::cerr << "map: " << s.message() << "\n";
-    return 1;
-  }
-  const std::vector<RemovedInstance> removed(mapper.removed_instances().begin(), mapper.removed_instances().end());
-  const nlohmann::json instances = {{"frame", "map"},
-                                    {"units", "meters, seconds (log stamps)"},
-                                    {"log", log_path},
-                                    {"instances", server::ObjectsJson(mapper.instances())},
-                                    {"removed", server::RemovedObjectsJson(removed)}};
-  std::ofstream out(prefix + ".instances.json");
-  out << instances.dump(2) << "\n";
-  out.flush();
-  if (!out) {
-    std::cerr << "map: cannot write " << prefix << ".instances.json\n";
-    return 1;
-  }
+  const std::size_t removed_count = mapper.removed_instances().size();
 
   const SlamStatistics& st = mapper.slam().statistics();
   const InputErrors& errors = mapper.errors();
@@ -158,7 +155,7 @@ int RunMap(const std::vector<std::string>& args) {
                "%zu object instances (%zu removed); %.1f s of data in %.1f s wall (%.1fx real time); peak memory %.0f MB\n",
                static_cast<unsigned long long>(messages), st.scans, st.processed,
                static_cast<unsigned long long>(errors.scans), static_cast<unsigned long long>(errors.thermal_frames),
-               static_cast<unsigned long long>(errors.camera_frames), mapper.instances().size(), removed.size(),
+               static_cast<unsigned long long>(errors.camera_frames), mapper.instances().size(), removed_count,
                data_seconds, wall, data_seconds / std::max(wall, 1e-9), PeakMemoryMegabytes());
   std::fprintf(stderr, "map: wrote %s.{pgm,yaml,png,temperature.png,temperature.pfm,objects.png,objects.pfm,object_class.png,instances.json}\n",
                prefix.c_str());

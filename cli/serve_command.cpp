@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
+#include <fstream>
 #include <cstdlib>
 #include <iostream>
 #include <mutex>
@@ -15,6 +17,9 @@
 #include "cli/detection_worker.h"
 #include "cli/fusion_flags.h"
 #include "cli/flags.h"
+#include "drivers/device/device_source.h"
+#include "drivers/hokuyo/hokuyo_session.h"
+#include "drivers/replay/log_recorder.h"
 #include "drivers/replay/replay_source.h"
 #include "drivers/simulator/simulator_source.h"
 #include "mapping/sensor/sensor_health.h"
@@ -54,6 +59,45 @@ nlohmann::json TruthJson(const sim::SimulatorSource& source) {
           {"walls", walls}};
 }
 
+// "X,Y,Z,YAW_DEG": four finite numbers, within 10 m and a turn.
+StatusOr<Mounting> ParseMounting(const std::string& text) {
+  std::vector<double> v;
+  std::size_t at = 0;
+  while (at <= text.size() && v.size() < 5) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string field = text.substr(at, comma - at);
+    char* end = nullptr;
+    const double d = std::strtod(field.c_str(), &end);
+    if (field.empty() || end != field.c_str() + field.size() || !std::isfinite(d)) {
+      return Status::Error("'" + text + "': '" + field + "' is not a number (want X,Y,Z,YAW_DEG)");
+    }
+    v.push_back(d);
+    at = comma + 1;
+  }
+  if (v.size() != 4) return Status::Error("'" + text + "': want four numbers, X,Y,Z,YAW_DEG");
+  if (std::abs(v[0]) > 10 || std::abs(v[1]) > 10 || std::abs(v[2]) > 10 || std::abs(v[3]) > 360) {
+    return Status::Error("'" + text + "': a mounting within 10 m and 360 deg of the robot's centre");
+  }
+  Mounting m;
+  m.x_meters = v[0];
+  m.y_meters = v[1];
+  m.z_meters = v[2];
+  m.yaw_radians = DegreesToRadians(v[3]);
+  return m;
+}
+
+// One shape for every source's health, device or not.
+nlohmann::json SourceJson(const std::string& description, const SourceStatus& st) {
+  nlohmann::json j = {{"description", description},  {"state", ToString(st.state)},
+                      {"messages", st.messages_delivered}, {"errors", st.errors},
+                      {"last_stamp_seconds", st.last_stamp_seconds}, {"last_error", st.last_error},
+                      {"connected", st.connected}, {"connections", st.connections},
+                      {"frames_dropped", st.frames_dropped}, {"rate_hz", st.rate_hz},
+                      {"device", st.device}};
+  j["clock_offset_seconds"] = st.clock_offset_seconds ? nlohmann::json(*st.clock_offset_seconds) : nlohmann::json();
+  return j;
+}
+
 }  // namespace
 
 int RunServe(const std::vector<std::string>& args) {
@@ -67,6 +111,13 @@ int RunServe(const std::vector<std::string>& args) {
   flags.Int("seed", 1, "simulator random seed");
   flags.String("config", "", "simulator options JSON (see config/simulator.json)");
   flags.Bool("no-odometry", "simulate a robot without wheel odometry");
+  flags.String("laser", "",
+               "a live Hokuyo laser: scip2://HOST[:PORT] (Ethernet, port 10940) or scip2:///dev/ttyACM0 (USB); "
+               "with no odometry source, the laser-only prior maps it");
+  flags.Double("laser-stall-timeout", 1.0,
+               "with --laser: seconds without a scan before the device counts as stalled and is reconnected "
+               "(at least 8 scan periods)");
+  flags.String("laser-mount", "0,0,0,0", "with --laser: where it sits on the robot, X,Y,Z (m, forward, left, up) and YAW (deg)");
   flags.Bool("loop", "replay: start the log over at its end");
   flags.Double("fov-degrees", 180.0, "replay: field of view of FLASER/RLASER scans");
   flags.Bool("strict", "stop at the first malformed log line instead of skipping it");
@@ -78,14 +129,21 @@ int RunServe(const std::vector<std::string>& args) {
   flags.Double("thermal-min", 0.0, "thermal feed palette: C at the cold end");
   flags.Double("thermal-max", 150.0, "thermal feed palette: C at the hot end");
   AddFusionFlags(&flags);
+  flags.Double("duration", 0.0, "simulator: stop the robot after this many simulated seconds (0 = never)");
+  flags.Bool("exit-when-done", "exit (writing --out-map, --out-trajectory) once the simulation or the replayed log has ended");
+  flags.String("record", "", "record what the mapper receives into this folder (our log format, rotating files, "
+               "synced every second): `serve --replay DIR` and `richmap map --log DIR` rebuild the map");
+  flags.Double("record-image-rate", 2.0, "with --record: thermal frames and camera pictures kept per second and camera");
+  flags.String("out-map", "", "at exit, write the map's files here, as `richmap map --out-map` does");
+  flags.String("out-trajectory", "", "at exit, write every scan's pose here (t x y theta), as `slam --out-trajectory` does");
   flags.String("tls-cert", "", "PEM certificate chain: serve https and wss on the same port as http (certs/make-dev-cert.sh)");
   flags.String("tls-key", "", "PEM private key of --tls-cert");
   flags.String("commander-token", "",
                "clients must present this token (?token=, or Authorization: Bearer) to drive or export; "
                "without one every client commands. Default: $RICHMAP_COMMANDER_TOKEN");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
-  if (flags.WasGiven("sim") && flags.WasGiven("replay")) {
-    std::cerr << "serve: give --sim or --replay, not both\n";
+  if (static_cast<int>(flags.WasGiven("sim")) + flags.WasGiven("replay") + flags.WasGiven("laser") > 1) {
+    std::cerr << "serve: give one of --sim, --replay or --laser\n";
     return 2;
   }
 
@@ -93,7 +151,32 @@ int RunServe(const std::vector<std::string>& args) {
   std::optional<RigCalibration> simulator_calibration;  // a replayed log's comes from --calibration
   sim::SimulatorSource* simulator_source = nullptr;
   std::string source_description;
-  if (!flags.GetString("replay").empty()) {
+  bool laser_only = flags.GetBool("no-odometry");
+  if (flags.WasGiven("laser") && flags.GetString("laser").empty()) {
+    std::cerr << "serve: --laser needs an address (scip2://HOST[:PORT] or scip2:///dev/ttyACM0)\n";
+    return 2;
+  }
+  if (!flags.GetString("laser").empty()) {
+    StatusOr<hokuyo::HokuyoOptions> laser = hokuyo::ParseScip2Uri(flags.GetString("laser"));
+    if (!laser.ok()) {
+      std::cerr << "serve: --laser " << laser.status().message() << "\n";
+      return 2;
+    }
+    StatusOr<Mounting> mount = ParseMounting(flags.GetString("laser-mount"));
+    if (!mount.ok()) {
+      std::cerr << "serve: --laser-mount " << mount.status().message() << "\n";
+      return 2;
+    }
+    laser->robot_from_laser = *mount;
+    laser->stall_timeout_seconds = flags.GetDouble("laser-stall-timeout");
+    if (Status s = laser->Validate(); !s.ok()) {
+      std::cerr << "serve: " << s.message() << "\n";
+      return 2;
+    }
+    source = std::make_unique<device::DeviceSource>("laser", hokuyo::HokuyoSessionFactory(*laser));
+    source_description = "Hokuyo laser at " + laser->Description();
+    laser_only = true;  // no odometry source yet: scan matching gives the motion prior
+  } else if (!flags.GetString("replay").empty()) {
     carmen::ReplayOptions replay;
     replay.path = flags.GetString("replay");
     replay.speed = flags.GetDouble("speed");
@@ -128,6 +211,7 @@ int RunServe(const std::vector<std::string>& args) {
                                                       static_cast<std::uint64_t>(flags.GetInt("seed")));
     sim::SimulatorSourceOptions source_options;
     source_options.speed = flags.GetDouble("speed");
+    source_options.duration_seconds = flags.GetDouble("duration");
     if (Status s = source_options.Validate(); !s.ok()) {
       std::cerr << "serve: " << s.message() << "\n";
       return 2;
@@ -148,15 +232,7 @@ int RunServe(const std::vector<std::string>& args) {
                          {"last_stamp_seconds", s.last_stamp_seconds}, {"last_error", s.last_error}};
       }
     }
-    const SourceStatus st = source->CurrentStatus();
-    nlohmann::json j = {{"source",
-                         {{"description", source_description},
-                          {"state", ToString(st.state)},
-                          {"messages", st.messages_delivered},
-                          {"errors", st.errors},
-                          {"last_stamp_seconds", st.last_stamp_seconds},
-                          {"last_error", st.last_error}}},
-                        {"sensors", sensors}};
+    nlohmann::json j = {{"source", SourceJson(source_description, source->CurrentStatus())}, {"sensors", sensors}};
     if (simulator_source != nullptr) j["simulator"] = TruthJson(*simulator_source);
     return j;
   };
@@ -190,7 +266,7 @@ int RunServe(const std::vector<std::string>& args) {
   }
   SlamOptions slam_options;
   slam_options.particles = static_cast<int>(flags.GetInt("particles"));
-  slam_options.use_odometry = !flags.GetBool("no-odometry");
+  slam_options.use_odometry = !laser_only;
   if (Status s = slam_options.Validate(); !s.ok()) {
     std::cerr << "serve: " << s.message() << "\n";
     return 2;
@@ -214,7 +290,30 @@ int RunServe(const std::vector<std::string>& args) {
     return 2;
   }
   // Detection never runs on the mapper's thread: the worker hands the mapper boxes only.
-  LiveMapper mapper(mapper_options);
+  LiveMapper mapper(mapper_options, nullptr, !flags.GetString("out-trajectory").empty());
+  std::unique_ptr<carmen::LogRecorder> recorder;
+  if (!flags.GetString("record").empty()) {
+    carmen::RecorderOptions record;
+    record.folder = flags.GetString("record");
+    record.image_rate_hz = flags.GetDouble("record-image-rate");
+    StatusOr<std::unique_ptr<carmen::LogRecorder>> opened = carmen::LogRecorder::Open(record);
+    if (!opened.ok()) {
+      std::cerr << "serve: " << opened.status().message() << "\n";
+      return 1;
+    }
+    recorder = std::move(opened).value();
+    // The session carries its rig's calibration, so a replay places the cameras as live.
+    if (fusion->calibration) {
+      std::ofstream calibration(record.folder + "/calibration.yaml");
+      calibration << FormatCalibrationYaml(*fusion->calibration);
+      if (!calibration) {
+        std::cerr << "serve: cannot write " << record.folder << "/calibration.yaml\n";
+        return 1;
+      }
+    }
+    mapper.SetRecorder([r = recorder.get()](const SensorMessage& m) { r->Record(m); });
+    std::cerr << "serve: recording into " << record.folder << "\n";
+  }
   std::unique_ptr<DetectionWorker> detection_worker;
   if (fusion->detector && mapper_options.visible) {
     std::optional<BeamProjector> band_projector;
@@ -316,11 +415,18 @@ int RunServe(const std::vector<std::string>& args) {
     visible_overlay.emplace(CameraModel(mapper_options.visible->intrinsics), mapper_options.visible->camera_from_laser,
                             BeamProjectorOptions{});
   }
-  std::optional<LaserScan> latest_scan;
+  // Sources run on threads of their own (one per device): the latest scan is shared under a lock.
+  std::mutex scan_mutex;
+  std::optional<LaserScan> shared_scan;
+  auto latest = [&]() {
+    std::lock_guard<std::mutex> lock(scan_mutex);
+    return shared_scan;
+  };
   auto overlay = [&](const std::optional<BeamProjector>& projector, const std::vector<Detection>& boxes,
                      double stamp_seconds) -> std::string {
     std::vector<ProjectedBeam> beams;
     double laser_stamp = 0.0;
+    const std::optional<LaserScan> latest_scan = projector ? latest() : std::nullopt;
     // A scan more than 0.1 s from the frame would draw the walls where they no longer are.
     if (projector && latest_scan && std::abs(latest_scan->stamp_seconds - stamp_seconds) <= 0.1) {
       beams = projector->Project(*latest_scan);
@@ -334,7 +440,10 @@ int RunServe(const std::vector<std::string>& args) {
       if (!health.Record(message).ok()) return;  // counted there; goes no further
     }
     if (const auto* scan = std::get_if<LaserScan>(&message)) {
-      latest_scan = *scan;
+      {
+        std::lock_guard<std::mutex> lock(scan_mutex);
+        shared_scan = *scan;
+      }
       mapper.Push(std::move(message));
     } else if (std::holds_alternative<Odometry>(message)) {
       mapper.Push(std::move(message));
@@ -355,7 +464,7 @@ int RunServe(const std::vector<std::string>& args) {
                                    *frame->jpeg, overlay(visible_overlay, frame->detections, frame->stamp_seconds))));
       }
       if (detection_worker) {
-        detection_worker->Submit(*frame, latest_scan);  // the cascades look at the pixels
+        detection_worker->Submit(*frame, latest());  // the cascades look at the pixels
       } else if (frame->has_detections && fusion->detections == DetectionSource::kGroundTruth) {
         CameraFrame boxes_only = *frame;  // the mapper needs the boxes, not the pixels
         boxes_only.jpeg.reset();
@@ -373,10 +482,45 @@ int RunServe(const std::vector<std::string>& args) {
   std::cout << "  (Ctrl-C to stop)" << std::endl;
 
   int signal_number = 0;
-  sigwait(&stop_signals, &signal_number);
-  std::cout << "richmap: stopping (signal " << signal_number << ")" << std::endl;
+  if (flags.GetBool("exit-when-done")) {
+    // The signals stay blocked: wait for one or for the source's end, whichever comes first.
+    const timespec tick{0, 100 * 1000 * 1000};
+    while (signal_number <= 0) {
+      const SourceStatus::State state = source->CurrentStatus().state;
+      if (state == SourceStatus::State::kFinished || state == SourceStatus::State::kFailed) break;
+      signal_number = sigtimedwait(&stop_signals, nullptr, &tick);
+    }
+  } else {
+    sigwait(&stop_signals, &signal_number);
+  }
+  if (signal_number > 0) {
+    std::cout << "richmap: stopping (signal " << signal_number << ")" << std::endl;
+  } else {
+    std::cout << "richmap: the source has ended (" << ToString(source->CurrentStatus().state) << "); stopping" << std::endl;
+  }
   source->Stop();
+  mapper.Finish();
+  recorder.reset();  // what is queued is written and synced
   server.Stop();
+  if (!flags.GetString("out-map").empty()) {
+    if (Status s = mapper.WriteMap(flags.GetString("out-map"), source_description); !s.ok()) {
+      std::cerr << "serve: " << s.message() << "\n";
+      return 1;
+    }
+  }
+  if (!flags.GetString("out-trajectory").empty()) {
+    std::ofstream out(flags.GetString("out-trajectory"));
+    out << "# richmap serve: best particle's trajectory at exit, t x y theta\n";
+    char line[160];
+    for (const auto& [stamp, pose] : mapper.Trajectory()) {
+      std::snprintf(line, sizeof(line), "%.6f %.6f %.6f %.6f\n", stamp, pose.x_meters, pose.y_meters, pose.theta_radians);
+      out << line;
+    }
+    if (!out) {
+      std::cerr << "serve: cannot write " << flags.GetString("out-trajectory") << "\n";
+      return 1;
+    }
+  }
   return 0;
 }
 

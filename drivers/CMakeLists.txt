@@ -28,10 +28,17 @@ add_library(richmap_replay STATIC
   replay/frame_codec.cpp
   replay/carmen_reader.cpp
   replay/replay_source.cpp
+  replay/log_recorder.cpp
 )
 target_link_libraries(richmap_replay PUBLIC richmap_mapping ZLIB::ZLIB Threads::Threads
   PRIVATE richmap_codec OpenSSL::Crypto)
 
 # hokuyo/: the SCIP 2.0 protocol (pure bytes both ways) the laser driver and the emulator share.
-add_library(richmap_hokuyo STATIC hokuyo/scip2_protocol.cpp)
-target_link_libraries(richmap_hokuyo PUBLIC richmap_mapping)
+# device/: what every device driver shares — byte streams (TCP, serial, pty), the reconnecting
+# source every driver runs in, the device clock filter.
+add_library(richmap_device STATIC device/byte_stream.cpp device/device_source.cpp device/device_clock.cpp)
+target_link_libraries(richmap_device PUBLIC richmap_mapping Threads::Threads)
+
+add_library(richmap_hokuyo STATIC hokuyo/scip2_protocol.cpp hokuyo/scip2_device.cpp hokuyo/hokuyo_session.cpp
+  hokuyo/hokuyo_emulator.cpp)
+target_link_libraries(richmap_hokuyo PUBLIC richmap_mapping richmap_device)

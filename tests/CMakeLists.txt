@@ -56,6 +56,9 @@ richmap_test(drivers_tests
     drivers/replay/carmen_reader_test.cpp
     drivers/replay/camera_lines_test.cpp
     drivers/hokuyo/scip2_protocol_test.cpp
+    drivers/hokuyo/scip2_device_test.cpp
+    drivers/hokuyo/hokuyo_session_test.cpp
+    drivers/device/device_clock_test.cpp
   LIBS richmap_simulator richmap_replay richmap_codec richmap_hokuyo)
 
 richmap_test(server_tests
@@ -97,6 +100,15 @@ add_test(NAME "richmap sim writes a log and truth"
 add_test(NAME "richmap map builds every layer and the instances from a simulated log"
   COMMAND ${CMAKE_COMMAND} -DRICHMAP=$<TARGET_FILE:richmap> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/map_cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_from_log.cmake)
+
+# The live laser: fake-hokuyo serving a short simulated log, serve --laser mapping it (issue: drivers).
+add_test(NAME "serve --laser scip2:// against fake-hokuyo maps a simulated log live with no odometry"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/live_laser.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/live_laser)
+add_test(NAME "serve --laser survives 1 % corrupt frames and garbage from fake-hokuyo, and maps"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/live_laser.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/live_laser_faults
+          --corrupt-fraction 0.01 --garbage-fraction 0.01 --disconnect-after 8)
+add_test(NAME "a session serve --record wrote replays to the same occupancy map and instances"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/record_replay.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/record_replay)
 
 # mapping/ stays pure: no server, drivers, Beast/Asio, libpng or OpenCV I/O.
 add_test(NAME "mapping includes nothing forbidden"

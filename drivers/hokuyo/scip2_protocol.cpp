@@ -208,21 +208,40 @@ StatusOr<std::string> ReplyStatus(const ScipReply& reply) {
   return status.substr(0, 2);
 }
 
-StatusOr<SensorParameters> ParseParameters(const ScipReply& reply) {
-  if (reply.echo() != "PP") return Status::Error("SCIP: '" + Printable(reply.echo()) + "' is not a reply to PP");
+StatusOr<InfoFields> ParseInfo(const ScipReply& reply, std::string_view command) {
+  const std::string name_of = std::string(command);
+  if (reply.echo() != command) return Status::Error("SCIP: '" + Printable(reply.echo()) + "' is not a reply to " + name_of);
   StatusOr<std::string> status = ReplyStatus(reply);
   if (!status.ok()) return status.status();
-  if (*status != "00") return Status::Error("SCIP PP: status " + Printable(*status));
-  SensorParameters p;
-  int seen = 0;
+  if (*status != "00") return Status::Error("SCIP " + name_of + ": status " + Printable(*status));
+  InfoFields fields;
   for (std::size_t i = 2; i < reply.lines.size(); ++i) {
     const std::string& line = reply.lines[i];
-    if (!ChecksumOk(line)) return Status::Error("SCIP PP: line " + std::to_string(i + 1) + " '" + Printable(line) + "' does not check");
+    if (!ChecksumOk(line)) {
+      return Status::Error("SCIP " + name_of + ": line " + std::to_string(i + 1) + " '" + Printable(line) + "' does not check");
+    }
     const std::size_t colon = line.find(':'), semicolon = line.rfind(';');
     if (colon == std::string::npos || semicolon == std::string::npos || semicolon < colon) {
-      return Status::Error("SCIP PP: line " + std::to_string(i + 1) + " is not NAME:value;");
+      return Status::Error("SCIP " + name_of + ": line " + std::to_string(i + 1) + " is not NAME:value;");
     }
-    const std::string name = line.substr(0, colon), value = line.substr(colon + 1, semicolon - colon - 1);
+    fields.emplace_back(line.substr(0, colon), line.substr(colon + 1, semicolon - colon - 1));
+  }
+  return fields;
+}
+
+std::string InfoValue(const InfoFields& fields, std::string_view name) {
+  for (const auto& [n, v] : fields) {
+    if (n == name) return v;
+  }
+  return "";
+}
+
+StatusOr<SensorParameters> ParseParameters(const ScipReply& reply) {
+  StatusOr<InfoFields> fields = ParseInfo(reply, "PP");
+  if (!fields.ok()) return fields.status();
+  SensorParameters p;
+  int seen = 0;
+  for (const auto& [name, value] : *fields) {
     if (name == "MODL") {
       p.model = value;
       continue;
@@ -240,6 +259,17 @@ StatusOr<SensorParameters> ParseParameters(const ScipReply& reply) {
   if (seen < 7) return Status::Error("SCIP PP: DMIN, DMAX, ARES, AMIN, AMAX, AFRT and SCAN are not all there");
   if (Status s = p.Validate(); !s.ok()) return s;
   return p;
+}
+
+StatusOr<std::uint32_t> ParseTimeReply(const ScipReply& reply) {
+  if (reply.echo().rfind("TM1", 0) != 0) return Status::Error("SCIP: '" + Printable(reply.echo()) + "' is not a reply to TM1");
+  StatusOr<std::string> status = ReplyStatus(reply);
+  if (!status.ok()) return status.status();
+  if (*status != "00") return Status::Error("SCIP TM1: status " + Printable(*status));
+  if (reply.lines.size() < 3 || reply.lines[2].size() != 5 || !ChecksumOk(reply.lines[2])) {
+    return Status::Error("SCIP TM1: no checked time stamp line");
+  }
+  return ScipDecode(std::string_view(reply.lines[2]).substr(0, 4));
 }
 
 StatusOr<ScipScan> ParseScan(const ScipReply& reply) {
@@ -322,21 +352,33 @@ LaserScan ToLaserScan(const ScipScan& scan, const SensorParameters& p, double st
 
 std::string EncodeStatusLine(std::string_view status) { return std::string(status) + ScipChecksum(status); }
 
-std::string EncodeParameters(const SensorParameters& p) {
-  std::string out = "PP\n" + EncodeStatusLine("00") + "\n";
-  auto line = [&](const std::string& name, const std::string& value) {
+std::string EncodeInfo(std::string_view command, const InfoFields& fields) {
+  std::string out = std::string(command) + "\n" + EncodeStatusLine("00") + "\n";
+  for (const auto& [name, value] : fields) {
     const std::string body = name + ":" + value;
     out += body + ";" + ScipChecksum(body) + "\n";
-  };
-  line("MODL", p.model);
-  line("DMIN", std::to_string(p.min_distance_mm));
-  line("DMAX", std::to_string(p.max_distance_mm));
-  line("ARES", std::to_string(p.steps_per_turn));
-  line("AMIN", std::to_string(p.first_step));
-  line("AMAX", std::to_string(p.last_step));
-  line("AFRT", std::to_string(p.front_step));
-  line("SCAN", std::to_string(p.motor_rpm));
+  }
   return out + "\n";
+}
+
+std::string EncodeParameters(const SensorParameters& p) {
+  return EncodeInfo("PP", {{"MODL", p.model},
+                           {"DMIN", std::to_string(p.min_distance_mm)},
+                           {"DMAX", std::to_string(p.max_distance_mm)},
+                           {"ARES", std::to_string(p.steps_per_turn)},
+                           {"AMIN", std::to_string(p.first_step)},
+                           {"AMAX", std::to_string(p.last_step)},
+                           {"AFRT", std::to_string(p.front_step)},
+                           {"SCAN", std::to_string(p.motor_rpm)}});
+}
+
+std::string EncodeTimeReply(std::string_view echo, std::uint32_t counter_ms) {
+  const std::string stamp = ScipEncode(counter_ms & 0xFFFFFF, 4);
+  return std::string(echo) + "\n" + EncodeStatusLine("00") + "\n" + stamp + ScipChecksum(stamp) + "\n\n";
+}
+
+std::string EncodeReply(std::string_view echo, std::string_view status) {
+  return std::string(echo) + "\n" + EncodeStatusLine(status) + "\n\n";
 }
 
 std::string EncodeScan(const ScanRequest& request, int remaining_scans, std::uint32_t timestamp_ms,

@@ -22,6 +22,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "mapping/common/status.h"
@@ -100,7 +101,14 @@ class ScipStreamSplitter {
 // devices answer with a lone "0".
 StatusOr<std::string> ReplyStatus(const ScipReply& reply);
 
+// The NAME:value; lines of a reply to VV, PP or II, in order, every one checked.
+using InfoFields = std::vector<std::pair<std::string, std::string>>;
+StatusOr<InfoFields> ParseInfo(const ScipReply& reply, std::string_view command);
+std::string InfoValue(const InfoFields& fields, std::string_view name);  // "" when absent
+
 StatusOr<SensorParameters> ParseParameters(const ScipReply& reply);  // the reply to PP
+// The reply to TM1 (time adjust mode): the device's 24-bit millisecond counter.
+StatusOr<std::uint32_t> ParseTimeReply(const ScipReply& reply);
 
 struct ScipScan {
   ScanRequest request;             // as echoed
@@ -121,6 +129,9 @@ LaserScan ToLaserScan(const ScipScan& scan, const SensorParameters& parameters, 
 // The device side, for the emulator and the tests.
 std::string EncodeStatusLine(std::string_view status);  // "00" -> "00P"
 std::string EncodeParameters(const SensorParameters& parameters);  // a whole PP reply
+std::string EncodeInfo(std::string_view command, const InfoFields& fields);  // VV, PP, II
+std::string EncodeTimeReply(std::string_view echo, std::uint32_t counter_ms);  // TM1
+std::string EncodeReply(std::string_view echo, std::string_view status);  // echo, status, end
 // A whole scan reply: echo (with `remaining_scans`), "99b", time stamp, data, empty line.
 std::string EncodeScan(const ScanRequest& request, int remaining_scans, std::uint32_t timestamp_ms,
                        const std::vector<std::uint32_t>& ranges_mm, const std::vector<std::uint32_t>& intensities = {});

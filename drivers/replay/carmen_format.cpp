@@ -297,17 +297,27 @@ StatusOr<Record> ParseCamera(const Tokens& tokens) {
   return Record(std::move(f));
 }
 
-void AppendDouble(std::string* out, double v, int decimals) {
+// kExact: as many digits as read back to the same double (17 significant), so a recorded
+// session maps to the very same map; kLog: the fixed decimals CARMEN logs use.
+void AppendDouble(std::string* out, double v, int decimals, Precision precision = Precision::kLog) {
   char buffer[64];
-  const int n = std::snprintf(buffer, sizeof(buffer), " %.*f", decimals, v);
+  const int n = precision == Precision::kExact ? std::snprintf(buffer, sizeof(buffer), " %.17g", v)
+                                               : std::snprintf(buffer, sizeof(buffer), " %.*f", decimals, v);
   out->append(buffer, n);
 }
 
-void AppendStamp(std::string* out, double stamp, const std::string& host) {
-  AppendDouble(out, stamp, 6);
+void AppendFloat(std::string* out, float v, int decimals, Precision precision) {
+  if (precision == Precision::kLog) return AppendDouble(out, v, decimals);
+  char buffer[32];
+  const int n = std::snprintf(buffer, sizeof(buffer), " %.9g", static_cast<double>(v));
+  out->append(buffer, n);
+}
+
+void AppendStamp(std::string* out, double stamp, const std::string& host, Precision precision = Precision::kLog) {
+  AppendDouble(out, stamp, 6, precision);
   out->push_back(' ');
   out->append(host);
-  AppendDouble(out, stamp, 6);
+  AppendDouble(out, stamp, 6, precision);
 }
 
 }  // namespace
@@ -340,38 +350,38 @@ StatusOr<Record> ParseLine(std::string_view line, const ParseOptions& options) {
   return Record(Unknown{std::string(type)});
 }
 
-std::string FormatOdometry(const Odometry& o, const std::string& host) {
+std::string FormatOdometry(const Odometry& o, const std::string& host, Precision p) {
   std::string out = "ODOM";
-  AppendDouble(&out, o.odom_from_robot.x_meters, 6);
-  AppendDouble(&out, o.odom_from_robot.y_meters, 6);
-  AppendDouble(&out, o.odom_from_robot.theta_radians, 6);
-  AppendDouble(&out, o.linear_velocity_meters_per_second, 6);
-  AppendDouble(&out, o.angular_velocity_radians_per_second, 6);
+  AppendDouble(&out, o.odom_from_robot.x_meters, 6, p);
+  AppendDouble(&out, o.odom_from_robot.y_meters, 6, p);
+  AppendDouble(&out, o.odom_from_robot.theta_radians, 6, p);
+  AppendDouble(&out, o.linear_velocity_meters_per_second, 6, p);
+  AppendDouble(&out, o.angular_velocity_radians_per_second, 6, p);
   AppendDouble(&out, 0.0, 6);
-  AppendStamp(&out, o.stamp_seconds, host);
+  AppendStamp(&out, o.stamp_seconds, host, p);
   return out;
 }
 
-std::string FormatRobotLaser(const LaserScan& scan, const Rigid2& odom_from_robot, const std::string& host) {
+std::string FormatRobotLaser(const LaserScan& scan, const Rigid2& odom_from_robot, const std::string& host, Precision p) {
   std::string out = "ROBOTLASER1 0";
   const double fov = scan.angle_increment_radians * (static_cast<double>(scan.beam_count()) - 1);
-  AppendDouble(&out, scan.angle_min_radians, 9);
-  AppendDouble(&out, fov, 9);
-  AppendDouble(&out, scan.angle_increment_radians, 9);
-  AppendDouble(&out, scan.max_range_meters, 3);
+  AppendDouble(&out, scan.angle_min_radians, 9, p);
+  AppendDouble(&out, fov, 9, p);
+  AppendDouble(&out, scan.angle_increment_radians, 9, p);
+  AppendDouble(&out, scan.max_range_meters, 3, p);
   AppendDouble(&out, 0.01, 3);
   out += " 0 " + std::to_string(scan.beam_count());
-  for (float r : scan.range_meters) AppendDouble(&out, r, 3);
+  for (float r : scan.range_meters) AppendFloat(&out, r, 3, p);
   out += " 0";
   const Rigid2 robot_from_laser{scan.robot_from_laser.x_meters, scan.robot_from_laser.y_meters,
                                 scan.robot_from_laser.yaw_radians};
   const Rigid2 laser = odom_from_robot * robot_from_laser;
   for (double v : {laser.x_meters, laser.y_meters, laser.theta_radians, odom_from_robot.x_meters,
                    odom_from_robot.y_meters, odom_from_robot.theta_radians}) {
-    AppendDouble(&out, v, 6);
+    AppendDouble(&out, v, 6, p);
   }
   out += " 0 0 0 0 0";
-  AppendStamp(&out, scan.stamp_seconds, host);
+  AppendStamp(&out, scan.stamp_seconds, host, p);
   return out;
 }
 
@@ -379,7 +389,7 @@ std::string FormatRobotLaser(const LaserScan& scan, const Rigid2& odom_from_robo
 
 namespace richmap::carmen {
 
-StatusOr<std::string> FormatThermal(const ThermalFrame& frame, const std::string& host) {
+StatusOr<std::string> FormatThermal(const ThermalFrame& frame, const std::string& host, Precision p) {
   if (Status s = ValidateThermalFrame(frame); !s.ok()) return s;
   const ThermalCounts counts = ToCounts(frame);
   StatusOr<std::vector<std::uint8_t>> png = EncodePng16(counts.counts, frame.width, frame.height);
@@ -389,11 +399,11 @@ StatusOr<std::string> FormatThermal(const ThermalFrame& frame, const std::string
   AppendDouble(&out, counts.kelvin_per_count, 9);
   AppendDouble(&out, counts.kelvin_offset, 6);
   out += " " + EncodeBase64(png->data(), png->size());
-  AppendStamp(&out, frame.stamp_seconds, host);
+  AppendStamp(&out, frame.stamp_seconds, host, p);
   return out;
 }
 
-std::string FormatCamera(const CameraFrame& frame, bool with_image, const std::string& host) {
+std::string FormatCamera(const CameraFrame& frame, bool with_image, const std::string& host, Precision p) {
   std::string out = "RICHMAP_CAMERA " + frame.sensor_name + " " + std::to_string(frame.width) + " " +
                     std::to_string(frame.height);
   if (!frame.has_detections) {
@@ -402,16 +412,16 @@ std::string FormatCamera(const CameraFrame& frame, bool with_image, const std::s
     out += " " + std::to_string(frame.detections.size());
     for (const Detection& d : frame.detections) {
       out += std::string(" ") + ToString(d.object_class);
-      AppendDouble(&out, d.score, 4);
-      AppendDouble(&out, d.box_pixels.x, 2);
-      AppendDouble(&out, d.box_pixels.y, 2);
-      AppendDouble(&out, d.box_pixels.width, 2);
-      AppendDouble(&out, d.box_pixels.height, 2);
+      AppendDouble(&out, d.score, 4, p);
+      AppendDouble(&out, d.box_pixels.x, 2, p);
+      AppendDouble(&out, d.box_pixels.y, 2, p);
+      AppendDouble(&out, d.box_pixels.width, 2, p);
+      AppendDouble(&out, d.box_pixels.height, 2, p);
     }
   }
   out += " ";
   out += with_image && frame.jpeg ? EncodeBase64(frame.jpeg->data(), frame.jpeg->size()) : "-";
-  AppendStamp(&out, frame.stamp_seconds, host);
+  AppendStamp(&out, frame.stamp_seconds, host, p);
   return out;
 }
 

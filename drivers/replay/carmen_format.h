@@ -44,18 +44,22 @@ using Record = std::variant<std::monostate, Param, Odometry, LaserScan, ThermalF
 
 StatusOr<Record> ParseLine(std::string_view line, const ParseOptions& options);
 
-// Writers used by `richmap sim --out-log`.
-std::string FormatOdometry(const Odometry& odometry, const std::string& host);
+// Writers used by `richmap sim --out-log` (kLog: CARMEN's fixed decimals) and by the session
+// recorder (kExact: every double and float reads back the same, so the map does too).
+enum class Precision { kLog, kExact };
+std::string FormatOdometry(const Odometry& odometry, const std::string& host, Precision precision = Precision::kLog);
 // ROBOTLASER1 keeps the scan's own geometry; `odom_from_robot` is written as both the
 // laser's and the robot's pose (zeros when the log has no odometry).
-std::string FormatRobotLaser(const LaserScan& scan, const Rigid2& odom_from_robot, const std::string& host);
+std::string FormatRobotLaser(const LaserScan& scan, const Rigid2& odom_from_robot, const std::string& host,
+                             Precision precision = Precision::kLog);
 
 // Our own lines for the cameras (docs/log-format.md), which CARMEN tools skip as unknown:
 //   RICHMAP_THERMAL name width height kelvin_per_count kelvin_offset png_base64 ipc_timestamp host logger_timestamp
 //   RICHMAP_CAMERA name width height (- | n {class score x y w h}*n) (jpeg_base64 | -) ipc_timestamp host logger_timestamp
 // A thermal frame in C is written as deci-kelvin counts and reads back as raw counts.
-StatusOr<std::string> FormatThermal(const ThermalFrame& frame, const std::string& host);
+StatusOr<std::string> FormatThermal(const ThermalFrame& frame, const std::string& host, Precision precision = Precision::kLog);
 // with_image false: the boxes only (`-` for the picture), a fraction of the size.
-std::string FormatCamera(const CameraFrame& frame, bool with_image, const std::string& host);
+std::string FormatCamera(const CameraFrame& frame, bool with_image, const std::string& host,
+                        Precision precision = Precision::kLog);
 
 }  // namespace richmap::carmen

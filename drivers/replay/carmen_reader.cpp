@@ -1,26 +1,55 @@
 #include "drivers/replay/carmen_reader.h"
 
+#include <algorithm>
 #include <cstring>
+#include <filesystem>
 
 #include <zlib.h>
 
 namespace richmap::carmen {
 
-CarmenReader::CarmenReader(std::string path, void* gz, const ReaderOptions& options)
-    : path_(std::move(path)), gz_(gz), options_(options), buffer_(1 << 16) {}
+CarmenReader::CarmenReader(std::vector<std::string> files, void* gz, const ReaderOptions& options)
+    : files_(std::move(files)), path_(files_.front()), gz_(gz), options_(options), buffer_(1 << 16) {}
+
+StatusOr<std::vector<std::string>> ListLogFiles(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(path, error)) return std::vector<std::string>{path};
+  // A recorded session: its files in name order, which is time order (serve --record names them so).
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(path, error)) {
+    const std::string name = entry.path().filename().string();
+    const bool log = name.size() > 4 && (name.compare(name.size() - 4, 4, ".log") == 0 ||
+                                         (name.size() > 7 && name.compare(name.size() - 7, 7, ".log.gz") == 0));
+    if (log && entry.is_regular_file(error)) files.push_back(entry.path().string());
+  }
+  if (error) return Status::Error(path + ": cannot list the folder (" + error.message() + ")");
+  if (files.empty()) return Status::Error(path + ": a folder with no .log or .log.gz file");
+  std::sort(files.begin(), files.end());
+  return files;
+}
 
 CarmenReader::~CarmenReader() {
   if (gz_ != nullptr) gzclose(static_cast<gzFile>(gz_));
 }
 
-StatusOr<std::unique_ptr<CarmenReader>> CarmenReader::Open(const std::string& path, const ReaderOptions& options) {
+namespace {
+
+StatusOr<gzFile> OpenGz(const std::string& path) {
   // gzopen reads plain files transparently, so one path serves .log and .log.gz.
   gzFile gz = gzopen(path.c_str(), "rb");
-  if (gz == nullptr) {
-    return Status::Error(path + ": cannot open (" + std::string(std::strerror(errno)) + ")");
-  }
+  if (gz == nullptr) return Status::Error(path + ": cannot open (" + std::string(std::strerror(errno)) + ")");
   gzbuffer(gz, 1 << 17);
-  return std::unique_ptr<CarmenReader>(new CarmenReader(path, gz, options));
+  return gz;
+}
+
+}  // namespace
+
+StatusOr<std::unique_ptr<CarmenReader>> CarmenReader::Open(const std::string& path, const ReaderOptions& options) {
+  StatusOr<std::vector<std::string>> files = ListLogFiles(path);
+  if (!files.ok()) return files.status();
+  StatusOr<gzFile> gz = OpenGz(files->front());
+  if (!gz.ok()) return gz.status();
+  return std::unique_ptr<CarmenReader>(new CarmenReader(std::move(files).value(), *gz, options));
 }
 
 bool CarmenReader::ReadLine(std::string* line, Status* error) {
@@ -31,10 +60,22 @@ bool CarmenReader::ReadLine(std::string* line, Status* error) {
       int code = 0;
       const char* message = gzerror(gz, &code);
       if (code != Z_OK && code != Z_STREAM_END) {
-        *error = Status::Error(path_ + ":" + std::to_string(stats_.lines + 1) + ": read failed (" + message + ")");
+        *error = Status::Error(path_ + ":" + std::to_string(file_lines_ + 1) + ": read failed (" + message + ")");
         return false;
       }
-      return !line->empty();
+      if (!line->empty()) return true;
+      // The end of one file of a session: on to the next.
+      if (file_index_ + 1 >= files_.size()) return false;
+      StatusOr<gzFile> next = OpenGz(files_[++file_index_]);
+      if (!next.ok()) {
+        *error = next.status();
+        return false;
+      }
+      gzclose(gz);
+      gz_ = gz = *next;
+      path_ = files_[file_index_];
+      file_lines_ = 0;
+      continue;
     }
     const std::size_t n = std::strlen(buffer_.data());
     line->append(buffer_.data(), n);
@@ -60,10 +101,11 @@ StatusOr<std::optional<SensorMessage>> CarmenReader::Next() {
       return std::optional<SensorMessage>();
     }
     ++stats_.lines;
+    ++file_lines_;
     StatusOr<Record> record = ParseLine(line, options_.parse);
     if (!record.ok()) {
       ++stats_.malformed;
-      const std::string message = path_ + ":" + std::to_string(stats_.lines) + ": " + record.status().message();
+      const std::string message = path_ + ":" + std::to_string(file_lines_) + ": " + record.status().message();
       if (options_.strict) return Status::Error(message);
       if (errors_.size() < 100) errors_.push_back(message);
       if (stats_.messages == 0 && stats_.malformed >= static_cast<std::uint64_t>(options_.max_leading_errors)) {

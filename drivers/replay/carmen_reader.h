@@ -29,8 +29,13 @@ struct ReaderStats {
   std::uint64_t bytes = 0;
 };
 
+// A log file as itself; a folder (a session `serve --record` wrote) as its .log/.log.gz files
+// in name order.
+StatusOr<std::vector<std::string>> ListLogFiles(const std::string& path);
+
 class CarmenReader {
  public:
+  // `path`: a log (plain or gzip) or a folder of them, read as one log.
   static StatusOr<std::unique_ptr<CarmenReader>> Open(const std::string& path, const ReaderOptions& options);
   ~CarmenReader();
 
@@ -39,14 +44,20 @@ class CarmenReader {
   StatusOr<std::optional<SensorMessage>> Next();
 
   const ReaderStats& stats() const { return stats_; }
+  // The file being read and its line number (a folder's files are read one after another).
+  const std::string& current_path() const { return path_; }
+  std::uint64_t current_line() const { return file_lines_; }
   // Errors of skipped lines, each "path:line: message" (the first 100 are kept).
   const std::vector<std::string>& errors() const { return errors_; }
   const std::vector<Param>& params() const { return params_; }
 
  private:
-  CarmenReader(std::string path, void* gz, const ReaderOptions& options);
+  CarmenReader(std::vector<std::string> files, void* gz, const ReaderOptions& options);
   bool ReadLine(std::string* line, Status* error);
 
+  std::vector<std::string> files_;
+  std::size_t file_index_ = 0;
+  std::uint64_t file_lines_ = 0;
   std::string path_;
   void* gz_;  // gzFile; void* keeps zlib.h out of this header
   ReaderOptions options_;

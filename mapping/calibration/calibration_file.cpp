@@ -12,8 +12,11 @@
 namespace richmap {
 namespace {
 
-// A matrix node as numbers: an !!opencv-matrix, or a plain (possibly nested) list.
-StatusOr<std::vector<double>> ReadNumbers(const cv::FileNode& node) {
+// A matrix node as numbers: an !!opencv-matrix, or a plain list, or a list of rows. Deeper
+// nesting is refused: "- - - - ..." nested a few hundred deep overflowed the stack
+// (calibration_fuzzer).
+StatusOr<std::vector<double>> ReadNumbers(const cv::FileNode& node, int depth = 0) {
+  constexpr int kMaxDepth = 2;
   std::vector<double> values;
   if (node.isMap()) {
     // OpenCV allocates rows x cols before it reads a number: bound them first (a calibration
@@ -38,7 +41,8 @@ StatusOr<std::vector<double>> ReadNumbers(const cv::FileNode& node) {
   if (node.isSeq()) {
     for (const cv::FileNode& item : node) {
       if (item.isSeq()) {
-        StatusOr<std::vector<double>> inner = ReadNumbers(item);
+        if (depth + 1 >= kMaxDepth) return Status::Error("nests lists deeper than rows of numbers");
+        StatusOr<std::vector<double>> inner = ReadNumbers(item, depth + 1);
         if (!inner.ok()) return inner.status();
         values.insert(values.end(), inner->begin(), inner->end());
       } else if (item.isReal() || item.isInt()) {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <variant>
 
@@ -29,6 +30,13 @@ struct SourceStatus {
   std::uint64_t errors = 0;
   double last_stamp_seconds = 0.0;
   std::string last_error;  // empty when none
+  // Devices (the same shape for every driver; a simulator or a log leaves them as they are).
+  bool connected = false;
+  std::uint64_t connections = 0;     // sessions opened, the first included
+  std::uint64_t frames_dropped = 0;  // refused by the driver: bad checksum, truncated, garbage
+  double rate_hz = 0.0;              // messages delivered per second, smoothed
+  std::optional<double> clock_offset_seconds;  // host time minus the device's clock
+  std::string device;                // what the device says it is (model, serial)
 };
 
 const char* ToString(SourceStatus::State state);

@@ -8,7 +8,17 @@ export function showConnection(state, retryMs) {
 export function showStatus(status) {
   const list = document.getElementById('status-list');
   const rows = [];
-  if (status.source) rows.push(['Source', `${status.source.description} (${status.source.state})`]);
+  if (status.source) {
+    const src = status.source;
+    rows.push(['Source', `${src.description} (${src.state})`]);
+    // A device: whether it is there, what it says it is, and what went wrong last.
+    if (src.connections > 0) {
+      const clock = src.clock_offset_seconds == null ? 'no clock sync' : `clock offset ${src.clock_offset_seconds.toFixed(3)} s`;
+      rows.push(['Device', `${src.connected ? 'connected' : 'NOT CONNECTED'}${src.device ? ` — ${src.device}` : ''}, ` +
+        `${src.rate_hz.toFixed(1)} Hz, ${src.frames_dropped} frames dropped, ${src.connections} connection(s), ${clock}`]);
+      if (src.last_error) rows.push(['Device error', src.last_error]);
+    }
+  }
   if (status.mapper) {
     rows.push(['Mapper', `${status.mapper.processed}/${status.mapper.scans} scans, ` +
       `${status.mapper.particles} particles, Neff ${status.mapper.neff.toFixed(1)}, dropped ${status.mapper.dropped}`]);
