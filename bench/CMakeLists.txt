@@ -21,3 +21,5 @@ target_link_libraries(soak PRIVATE Boost::headers nlohmann_json::nlohmann_json T
 add_executable(detection_bench detection_bench.cpp)
 target_link_libraries(detection_bench PRIVATE richmap_simulator)
 target_compile_definitions(detection_bench PRIVATE RICHMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(laser_faults_bench laser_faults_bench.cpp)
+target_link_libraries(laser_faults_bench PRIVATE richmap_hokuyo)

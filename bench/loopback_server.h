@@ -28,13 +28,16 @@ struct StartedServer {
 };
 
 // nullopt (with the reason on stderr) when it cannot start or prints no URL.
-inline std::optional<StartedServer> StartSimulatedServer(const std::string& richmap) {
+// `source`: serve's flags for what to map (default the simulated warehouse).
+inline std::optional<StartedServer> StartSimulatedServer(const std::string& richmap,
+                                                          std::vector<std::string> source = {"--sim", "warehouse"}) {
   int out[2];
   if (pipe(out) != 0) return std::nullopt;
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, out[1], STDOUT_FILENO);
-  std::vector<std::string> args = {richmap, "serve", "--sim", "warehouse", "--host", "127.0.0.1", "--port", "0"};
+  std::vector<std::string> args = {richmap, "serve", "--host", "127.0.0.1", "--port", "0"};
+  args.insert(args.begin() + 2, source.begin(), source.end());
   std::vector<char*> cargs;
   for (auto& a : args) cargs.push_back(a.data());
   cargs.push_back(nullptr);

@@ -2,7 +2,9 @@
 // WebSocket viewers that read everything, and after T seconds prints the server's CPU and
 // memory, what each viewer received (tiles, poses, both camera feeds) against what the
 // cameras produced, and whether the mapper kept real time (its queue dropped nothing).
-// Usage: viewers_bench RICHMAP_BINARY [viewers=50] [seconds=30]
+// Usage: viewers_bench RICHMAP_BINARY [viewers=50] [seconds=30] [SERVE FLAGS...]
+// SERVE FLAGS replace `--sim warehouse`, e.g. `--laser scip2://127.0.0.1:10940` against
+// `richmap fake-hokuyo`: a device's stamps are host time, so the raw lags are absolute.
 
 #include <signal.h>
 #include <spawn.h>
@@ -43,6 +45,10 @@ struct Counts {
 double Now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
+// The clock a live device's stamps are mapped to (the simulator's start at 0 instead).
+double WallNow() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
 
 class Viewer : public std::enable_shared_from_this<Viewer> {
  public:
@@ -74,7 +80,7 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
           if ((data[2] & 1) == 0 && n >= 32) {  // diffs only: a keyframe on connect can be old news
             double stamp;
             std::memcpy(&stamp, data + 24, 8);
-            self->counts_.tile_lag.push_back(Now() - stamp);
+            self->counts_.tile_lag.push_back(WallNow() - stamp);
           }
         }
         if (data[0] == 2) (data[1] == 0 ? self->counts_.visible : self->counts_.thermal)++;
@@ -83,7 +89,7 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
         if (text.find("\"pose\"") != std::string::npos) {
           ++self->counts_.poses;
           const auto pose = nlohmann::json::parse(text, nullptr, false);
-          if (pose.is_object() && pose.contains("t")) self->counts_.pose_lag.push_back(Now() - pose["t"].get<double>());
+          if (pose.is_object() && pose.contains("t")) self->counts_.pose_lag.push_back(WallNow() - pose["t"].get<double>());
         }
         if (text.find("\"status\"") != std::string::npos) ++self->counts_.status;
       }
@@ -106,7 +112,10 @@ int main(int argc, char** argv) {
   const int viewers = argc > 2 ? std::atoi(argv[2]) : 50;
   const double seconds = argc > 3 ? std::atof(argv[3]) : 30.0;
 
-  const std::optional<richmap::bench::StartedServer> started = richmap::bench::StartSimulatedServer(argv[1]);
+  std::vector<std::string> source;
+  for (int i = 4; i < argc; ++i) source.push_back(argv[i]);
+  const std::optional<richmap::bench::StartedServer> started =
+      source.empty() ? richmap::bench::StartSimulatedServer(argv[1]) : richmap::bench::StartSimulatedServer(argv[1], source);
   if (!started) return 1;
   const pid_t pid = started->pid;
   const int port = started->port;
@@ -130,8 +139,17 @@ int main(int argc, char** argv) {
   kill(pid, SIGTERM);
   waitpid(pid, nullptr, 0);
 
-  const double camera_frames = status["sensors"]["front_camera"]["messages"].get<double>();
-  const double thermal_frames = status["sensors"]["thermal"]["messages"].get<double>();
+  // A live laser has no cameras and no simulator: those figures read 0.
+  auto number = [&](std::initializer_list<const char*> path) {
+    const nlohmann::json* j = &status;
+    for (const char* key : path) {
+      if (!j->is_object() || !j->contains(key)) return 0.0;
+      j = &(*j)[key];
+    }
+    return j->is_number() ? j->get<double>() : 0.0;
+  };
+  const double camera_frames = std::max(1.0, number({"sensors", "front_camera", "messages"}));
+  const double thermal_frames = std::max(1.0, number({"sensors", "thermal", "messages"}));
   std::printf("%d viewers for %.1f s on loopback; server CPU %.0f %% of one core, RSS %.0f MB (%.0f MB at start)\n",
               viewers, wall, 100.0 * (cpu1 - cpu0) / wall, rss1, rss0);
   std::printf("per viewer: %.0f tile messages (%.0f KB), %.1f poses/s, visible %.1f fps, thermal %.1f fps, %.1f MB/s\n",
@@ -143,13 +161,22 @@ int main(int argc, char** argv) {
               camera_frames, thermal_frames, 100.0 * counts.visible / viewers / camera_frames,
               100.0 * counts.thermal / viewers / thermal_frames);
   std::printf("simulated %.1f s in %.1f s since start; mapper processed %d of %d scans, dropped %d\n",
-              status["simulator"]["time_seconds"].get<double>(), wall, status.value("mapper", nlohmann::json::object()).value("processed", 0),
+              number({"simulator", "time_seconds"}), wall, status.value("mapper", nlohmann::json::object()).value("processed", 0),
               status.value("mapper", nlohmann::json::object()).value("scans", 0),
               status.value("mapper", nlohmann::json::object()).value("dropped", 0));
   // Sim time runs in step with wall time, offset by when the simulation started: the smallest
   // pose lag (a pose sent right after its scan) stands for that offset.
   if (!counts.pose_lag.empty() && !counts.tile_lag.empty()) {
     const double offset = *std::min_element(counts.pose_lag.begin(), counts.pose_lag.end());
+    {
+      std::vector<double> tile = counts.tile_lag, pose = counts.pose_lag;
+      std::sort(tile.begin(), tile.end());
+      std::sort(pose.begin(), pose.end());
+      std::printf("raw lags (arrival - scan stamp; absolute when the stamps are host time, as a live device's are): "
+                  "tile p50 %.0f ms p99 %.0f ms, pose p50 %.0f ms p99 %.0f ms\n",
+                  1e3 * tile[tile.size() / 2], 1e3 * tile[tile.size() * 99 / 100], 1e3 * pose[pose.size() / 2],
+                  1e3 * pose[pose.size() * 99 / 100]);
+    }
     auto percentile = [](std::vector<double> v, double q) {
       std::sort(v.begin(), v.end());
       return v[static_cast<std::size_t>(q * (v.size() - 1))];

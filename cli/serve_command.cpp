@@ -17,6 +17,7 @@
 #include "cli/detection_worker.h"
 #include "cli/fusion_flags.h"
 #include "cli/flags.h"
+#include "drivers/camera/mjpeg_session.h"
 #include "drivers/device/device_source.h"
 #include "drivers/hokuyo/hokuyo_session.h"
 #include "drivers/replay/log_recorder.h"
@@ -114,6 +115,9 @@ int RunServe(const std::vector<std::string>& args) {
   flags.String("laser", "",
                "a live Hokuyo laser: scip2://HOST[:PORT] (Ethernet, port 10940) or scip2:///dev/ttyACM0 (USB); "
                "with no odometry source, the laser-only prior maps it");
+  flags.StringList("camera",
+                   "a live visible camera, NAME=http://[USER:PASS@]HOST[:PORT]/PATH (its MJPEG stream; NAME as in the "
+                   "calibration, e.g. front_camera); may be given several times");
   flags.Double("laser-stall-timeout", 1.0,
                "with --laser: seconds without a scan before the device counts as stalled and is reconnected "
                "(at least 8 scan periods)");
@@ -221,6 +225,24 @@ int RunServe(const std::vector<std::string>& args) {
     source = std::move(owned);
   }
 
+  // Cameras: devices of their own beside the main source, each on its own thread.
+  std::vector<std::pair<std::string, std::unique_ptr<SensorSource>>> cameras;
+  for (const std::string& given : flags.GetStrings("camera")) {
+    const std::size_t eq = given.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      std::cerr << "serve: --camera must be NAME=http://HOST/PATH, got '" << given << "'\n";
+      return 2;
+    }
+    StatusOr<camera::MjpegOptions> options = camera::ParseHttpCameraUri(given.substr(eq + 1));
+    if (!options.ok()) {
+      std::cerr << "serve: --camera " << options.status().message() << "\n";
+      return 2;
+    }
+    options->sensor_name = given.substr(0, eq);
+    cameras.emplace_back("camera " + options->sensor_name + " at " + options->Description(),
+                         std::make_unique<device::DeviceSource>(options->sensor_name, camera::MjpegSessionFactory(*options)));
+  }
+
   std::mutex health_mutex;
   SensorHealth health;
   auto status_json = [&]() {
@@ -232,7 +254,10 @@ int RunServe(const std::vector<std::string>& args) {
                          {"last_stamp_seconds", s.last_stamp_seconds}, {"last_error", s.last_error}};
       }
     }
-    nlohmann::json j = {{"source", SourceJson(source_description, source->CurrentStatus())}, {"sensors", sensors}};
+    nlohmann::json devices = nlohmann::json::array();
+    for (const auto& [description, camera_source] : cameras) devices.push_back(SourceJson(description, camera_source->CurrentStatus()));
+    nlohmann::json j = {{"source", SourceJson(source_description, source->CurrentStatus())}, {"devices", devices},
+                        {"sensors", sensors}};
     if (simulator_source != nullptr) j["simulator"] = TruthJson(*simulator_source);
     return j;
   };
@@ -434,7 +459,7 @@ int RunServe(const std::vector<std::string>& args) {
     }
     return server::OverlayJson(boxes, beams, laser_stamp);
   };
-  Status started = source->Start([&](SensorMessage message) {
+  SensorSink sink = [&](SensorMessage message) {
     {
       std::lock_guard<std::mutex> lock(health_mutex);
       if (!health.Record(message).ok()) return;  // counted there; goes no further
@@ -471,7 +496,11 @@ int RunServe(const std::vector<std::string>& args) {
         mapper.Push(std::move(boxes_only));
       }
     }
-  });
+  };
+  Status started = source->Start(sink);
+  for (auto& [description, camera_source] : cameras) {
+    if (started.ok()) started = camera_source->Start(sink);
+  }
   if (!started.ok()) {
     std::cerr << "serve: " << started.message() << "\n";
     return 1;
@@ -498,6 +527,7 @@ int RunServe(const std::vector<std::string>& args) {
   } else {
     std::cout << "richmap: the source has ended (" << ToString(source->CurrentStatus().state) << "); stopping" << std::endl;
   }
+  for (auto& [description, camera_source] : cameras) camera_source->Stop();
   source->Stop();
   mapper.Finish();
   recorder.reset();  // what is queued is written and synced

@@ -42,3 +42,7 @@ target_link_libraries(richmap_device PUBLIC richmap_mapping Threads::Threads)
 add_library(richmap_hokuyo STATIC hokuyo/scip2_protocol.cpp hokuyo/scip2_device.cpp hokuyo/hokuyo_session.cpp
   hokuyo/hokuyo_emulator.cpp)
 target_link_libraries(richmap_hokuyo PUBLIC richmap_mapping richmap_device)
+
+# camera/: visible cameras — HTTP MJPEG streams (multipart/x-mixed-replace) run by a DeviceSource.
+add_library(richmap_camera STATIC camera/multipart_jpeg.cpp camera/mjpeg_session.cpp)
+target_link_libraries(richmap_camera PUBLIC richmap_mapping richmap_device PRIVATE richmap_replay)

@@ -59,7 +59,8 @@ richmap_test(drivers_tests
     drivers/hokuyo/scip2_device_test.cpp
     drivers/hokuyo/hokuyo_session_test.cpp
     drivers/device/device_clock_test.cpp
-  LIBS richmap_simulator richmap_replay richmap_codec richmap_hokuyo)
+    drivers/camera/mjpeg_test.cpp
+  LIBS richmap_simulator richmap_replay richmap_codec richmap_hokuyo richmap_camera)
 
 richmap_test(server_tests
   SOURCES
@@ -107,6 +108,9 @@ add_test(NAME "serve --laser scip2:// against fake-hokuyo maps a simulated log l
 add_test(NAME "serve --laser survives 1 % corrupt frames and garbage from fake-hokuyo, and maps"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/live_laser.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/live_laser_faults
           --corrupt-fraction 0.01 --garbage-fraction 0.01 --disconnect-after 8)
+add_test(NAME "serve --camera reads our own MJPEG feed and passes its JPEGs through to its viewers"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/camera_passthrough.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/camera_passthrough)
+set_tests_properties("serve --camera reads our own MJPEG feed and passes its JPEGs through to its viewers" PROPERTIES TIMEOUT 300)
 add_test(NAME "a session serve --record wrote replays to the same occupancy map and instances"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/record_replay.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/record_replay)
 
@@ -144,7 +148,7 @@ set_tests_properties("richmap slam --strict stops at a malformed line" PROPERTIE
 # every input that once made one fail is replayed.
 if(RICHMAP_FUZZ_BIN)
   foreach(target carmen_line_fuzzer log_pipeline_fuzzer calibration_fuzzer world_fuzzer config_fuzzer
-                 client_command_fuzzer http_router_fuzzer camera_frame_fuzzer scip2_fuzzer)
+                 client_command_fuzzer http_router_fuzzer camera_frame_fuzzer scip2_fuzzer mjpeg_fuzzer)
     set(work ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/${target})
     file(MAKE_DIRECTORY ${work})
     add_test(NAME "fuzz smoke: ${target} for 15 s finds nothing"

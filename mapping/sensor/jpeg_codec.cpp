@@ -38,20 +38,28 @@ StatusOr<std::vector<std::uint8_t>> EncodeJpeg(const cv::Mat& image, int quality
   return bytes;
 }
 
-StatusOr<cv::Mat> DecodeJpeg(const std::uint8_t* data, std::size_t size) {
+StatusOr<JpegSize> ReadJpegSize(const std::uint8_t* data, std::size_t size) {
   if (data == nullptr || size == 0) return Status::Error("no JPEG bytes");
   TjHandle handle(tjInitDecompress());
   if (!handle) return Status::Error("cannot create a JPEG decoder");
   int width = 0, height = 0, subsampling = 0, colorspace = 0;
-  auto* bytes = const_cast<unsigned char*>(data);
-  if (tjDecompressHeader3(handle.get(), bytes, size, &width, &height, &subsampling,
-                          &colorspace) != 0) {
+  if (tjDecompressHeader3(handle.get(), const_cast<unsigned char*>(data), static_cast<unsigned long>(size), &width, &height,
+                          &subsampling, &colorspace) != 0) {
     return Status::Error(std::string("not a JPEG (") + tjGetErrorStr2(handle.get()) + ")");
   }
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384) {
-    return Status::Error("JPEG size " + std::to_string(width) + "x" + std::to_string(height) +
-                         " is not plausible");
+    return Status::Error("JPEG size " + std::to_string(width) + "x" + std::to_string(height) + " is not plausible");
   }
+  return JpegSize{width, height};
+}
+
+StatusOr<cv::Mat> DecodeJpeg(const std::uint8_t* data, std::size_t size) {
+  StatusOr<JpegSize> header = ReadJpegSize(data, size);
+  if (!header.ok()) return header.status();
+  TjHandle handle(tjInitDecompress());
+  if (!handle) return Status::Error("cannot create a JPEG decoder");
+  const int width = header->width, height = header->height;
+  auto* bytes = const_cast<unsigned char*>(data);
   cv::Mat image(height, width, CV_8UC3);
   // A truncated JPEG decodes with a warning (grey bottom rows); only fatal errors fail.
   if (tjDecompress2(handle.get(), bytes, size, image.data, width, 0, height, TJPF_BGR,

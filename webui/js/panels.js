@@ -19,6 +19,10 @@ export function showStatus(status) {
       if (src.last_error) rows.push(['Device error', src.last_error]);
     }
   }
+  for (const d of status.devices || []) {
+    rows.push([d.description, `${d.connected ? 'connected' : 'NOT CONNECTED'}, ${d.rate_hz.toFixed(1)} Hz, ` +
+      `${d.messages} frames, ${d.frames_dropped} dropped${d.last_error ? ` — ${d.last_error}` : ''}`]);
+  }
   if (status.mapper) {
     rows.push(['Mapper', `${status.mapper.processed}/${status.mapper.scans} scans, ` +
       `${status.mapper.particles} particles, Neff ${status.mapper.neff.toFixed(1)}, dropped ${status.mapper.dropped}`]);
