@@ -6,6 +6,6 @@ add_executable(richmap main.cpp serve_command.cpp sim_command.cpp eval_command.c
   train_detector_command.cpp detect_command.cpp detection_data.cpp detection_worker.cpp fake_hokuyo_command.cpp map_output.cpp)
 target_compile_definitions(richmap PRIVATE RICHMAP_WEBUI_DIR="${CMAKE_SOURCE_DIR}/webui"
                            RICHMAP_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
-target_link_libraries(richmap PRIVATE richmap_cli_flags richmap_simulator richmap_replay richmap_hokuyo richmap_camera richmap_server richmap_export opencv_imgcodecs)
+target_link_libraries(richmap PRIVATE richmap_cli_flags richmap_simulator richmap_replay richmap_hokuyo richmap_camera richmap_thermal richmap_server richmap_export opencv_imgcodecs)
 # The executable sits at the top of the build folder: `build/richmap`.
 set_target_properties(richmap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -19,6 +19,7 @@
 #include "cli/flags.h"
 #include "drivers/camera/mjpeg_session.h"
 #include "drivers/device/device_source.h"
+#include "drivers/thermal/gige_thermal_session.h"
 #include "drivers/hokuyo/hokuyo_session.h"
 #include "drivers/replay/log_recorder.h"
 #include "drivers/replay/replay_source.h"
@@ -118,6 +119,9 @@ int RunServe(const std::vector<std::string>& args) {
   flags.StringList("camera",
                    "a live visible camera, NAME=http://[USER:PASS@]HOST[:PORT]/PATH (its MJPEG stream; NAME as in the "
                    "calibration, e.g. front_camera); may be given several times");
+  flags.String("thermal", "",
+               "a live thermal camera over GigE Vision: gige://ADDRESS_OR_ID[?units=10mK|100mK|raw&kelvin-per-count=K"
+               "&kelvin-offset=K&rate=HZ] (FLIR A325: IRFormat TemperatureLinear)");
   flags.Double("laser-stall-timeout", 1.0,
                "with --laser: seconds without a scan before the device counts as stalled and is reconnected "
                "(at least 8 scan periods)");
@@ -241,6 +245,16 @@ int RunServe(const std::vector<std::string>& args) {
     options->sensor_name = given.substr(0, eq);
     cameras.emplace_back("camera " + options->sensor_name + " at " + options->Description(),
                          std::make_unique<device::DeviceSource>(options->sensor_name, camera::MjpegSessionFactory(*options)));
+  }
+
+  if (!flags.GetString("thermal").empty()) {
+    StatusOr<thermal::GigeThermalOptions> options = thermal::ParseGigeUri(flags.GetString("thermal"));
+    if (!options.ok()) {
+      std::cerr << "serve: --thermal " << options.status().message() << "\n";
+      return 2;
+    }
+    cameras.emplace_back("thermal camera at " + options->Description(),
+                         std::make_unique<device::DeviceSource>("thermal", thermal::GigeThermalSessionFactory(*options)));
   }
 
   std::mutex health_mutex;

@@ -46,3 +46,8 @@ target_link_libraries(richmap_hokuyo PUBLIC richmap_mapping richmap_device)
 # camera/: visible cameras — HTTP MJPEG streams (multipart/x-mixed-replace) run by a DeviceSource.
 add_library(richmap_camera STATIC camera/multipart_jpeg.cpp camera/mjpeg_session.cpp)
 target_link_libraries(richmap_camera PUBLIC richmap_mapping richmap_device PRIVATE richmap_replay)
+
+# thermal/: the radiometric thermal camera over GigE Vision, through Aravis (Debian libaravis-dev).
+pkg_check_modules(ARAVIS REQUIRED IMPORTED_TARGET aravis-0.8)
+add_library(richmap_thermal STATIC thermal/gige_thermal_session.cpp)
+target_link_libraries(richmap_thermal PUBLIC richmap_mapping richmap_device PRIVATE PkgConfig::ARAVIS)

@@ -62,6 +62,11 @@ richmap_test(drivers_tests
     drivers/camera/mjpeg_test.cpp
   LIBS richmap_simulator richmap_replay richmap_codec richmap_hokuyo richmap_camera)
 
+# The thermal camera against Aravis's fake GigE camera: one fake at a time (it owns UDP 3956).
+richmap_test(thermal_driver_tests
+  SOURCES drivers/thermal/gige_thermal_test.cpp
+  LIBS richmap_thermal)
+
 richmap_test(server_tests
   SOURCES
     server/api_test.cpp
