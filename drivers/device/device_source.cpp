@@ -1,5 +1,7 @@
 #include "drivers/device/device_source.h"
 
+#include <pthread.h>
+
 #include <chrono>
 #include <cmath>
 
@@ -98,6 +100,8 @@ SourceStatus DeviceSource::CurrentStatus() const {
 }
 
 void DeviceSource::Run(SensorSink sink) {
+  // Named for `top -H` and /proc/PID/task/*/comm: a device's CPU is its thread's.
+  pthread_setname_np(pthread_self(), ("dev:" + name_).substr(0, 15).c_str());
   double delay = policy_.first_delay_seconds;
   while (!stop_) {
     std::unique_ptr<DeviceSession> session = factory_();
