@@ -1,6 +1,6 @@
 # cli/: the `richmap` executable. The only place that wires drivers, mapping and server.
-add_library(richmap_cli_flags STATIC flags.cpp)
-target_link_libraries(richmap_cli_flags PUBLIC richmap_mapping)
+add_library(richmap_cli_flags STATIC flags.cpp robot_config.cpp)
+target_link_libraries(richmap_cli_flags PUBLIC richmap_mapping nlohmann_json::nlohmann_json)
 
 add_executable(richmap main.cpp serve_command.cpp sim_command.cpp eval_command.cpp slam_command.cpp map_command.cpp fusion_flags.cpp live_mapper.cpp
   train_detector_command.cpp detect_command.cpp detection_data.cpp detection_worker.cpp fake_hokuyo_command.cpp map_output.cpp)

@@ -17,6 +17,7 @@
 #include "cli/detection_worker.h"
 #include "cli/fusion_flags.h"
 #include "cli/flags.h"
+#include "cli/robot_config.h"
 #include "drivers/camera/mjpeg_session.h"
 #include "drivers/device/device_source.h"
 #include "drivers/thermal/gige_thermal_session.h"
@@ -113,6 +114,8 @@ int RunServe(const std::vector<std::string>& args) {
   flags.Int("seed", 1, "simulator random seed");
   flags.String("config", "", "simulator options JSON (see config/simulator.json)");
   flags.Bool("no-odometry", "simulate a robot without wheel odometry");
+  flags.String("robot", "", "the robot's devices, mountings and calibration in one file (cli/robot_config.h); "
+               "instead of --laser, --thermal, --camera");
   flags.String("laser", "",
                "a live Hokuyo laser: scip2://HOST[:PORT] (Ethernet, port 10940) or scip2:///dev/ttyACM0 (USB); "
                "with no odometry source, the laser-only prior maps it");
@@ -150,9 +153,48 @@ int RunServe(const std::vector<std::string>& args) {
                "clients must present this token (?token=, or Authorization: Bearer) to drive or export; "
                "without one every client commands. Default: $RICHMAP_COMMANDER_TOKEN");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
-  if (static_cast<int>(flags.WasGiven("sim")) + flags.WasGiven("replay") + flags.WasGiven("laser") > 1) {
-    std::cerr << "serve: give one of --sim, --replay or --laser\n";
+  if (static_cast<int>(flags.WasGiven("sim")) + flags.WasGiven("replay") + flags.WasGiven("laser") + flags.WasGiven("robot") > 1) {
+    std::cerr << "serve: give one of --sim, --replay, --laser or --robot\n";
     return 2;
+  }
+  // The devices, from the flags or from --robot.
+  std::string laser_uri = flags.GetString("laser"), laser_mount_text = flags.GetString("laser-mount"),
+              thermal_uri = flags.GetString("thermal");
+  std::vector<std::string> camera_specs = flags.GetStrings("camera");
+  double laser_stall_timeout = flags.GetDouble("laser-stall-timeout");
+  std::optional<Mounting> robot_laser_mount;
+  std::optional<RigCalibration> robot_calibration;
+  if (!flags.GetString("robot").empty()) {
+    if (flags.WasGiven("thermal") || flags.WasGiven("camera") || flags.WasGiven("laser-mount")) {
+      std::cerr << "serve: --robot names the devices; give --thermal, --camera and --laser-mount in it, not as flags\n";
+      return 2;
+    }
+    const std::string path = flags.GetString("robot");
+    StatusOr<std::string> text = ReadTextFile(path);
+    if (!text.ok()) {
+      std::cerr << "serve: " << text.status().message() << "\n";
+      return 1;
+    }
+    const std::size_t slash = path.rfind('/');
+    StatusOr<RobotConfig> robot = ParseRobotConfig(*text, path, slash == std::string::npos ? "." : path.substr(0, slash));
+    if (!robot.ok()) {
+      std::cerr << "serve: " << robot.status().message() << "\n";
+      return 2;
+    }
+    laser_uri = robot->laser_uri;
+    robot_laser_mount = robot->laser_mount;
+    laser_stall_timeout = robot->laser_stall_timeout_seconds;
+    thermal_uri = robot->thermal_uri;
+    camera_specs.clear();
+    for (const auto& [name, uri] : robot->cameras) camera_specs.push_back(name + "=" + uri);
+    if (!robot->calibration_path.empty() && flags.GetString("calibration").empty()) {
+      StatusOr<RigCalibration> loaded = LoadCalibrationFile(robot->calibration_path);
+      if (!loaded.ok()) {
+        std::cerr << "serve: " << path << ": calibration: " << loaded.status().message() << "\n";
+        return 1;
+      }
+      robot_calibration = *loaded;
+    }
   }
 
   std::unique_ptr<SensorSource> source;
@@ -160,23 +202,23 @@ int RunServe(const std::vector<std::string>& args) {
   sim::SimulatorSource* simulator_source = nullptr;
   std::string source_description;
   bool laser_only = flags.GetBool("no-odometry");
-  if (flags.WasGiven("laser") && flags.GetString("laser").empty()) {
+  if (flags.WasGiven("laser") && laser_uri.empty()) {
     std::cerr << "serve: --laser needs an address (scip2://HOST[:PORT] or scip2:///dev/ttyACM0)\n";
     return 2;
   }
-  if (!flags.GetString("laser").empty()) {
-    StatusOr<hokuyo::HokuyoOptions> laser = hokuyo::ParseScip2Uri(flags.GetString("laser"));
+  if (!laser_uri.empty()) {
+    StatusOr<hokuyo::HokuyoOptions> laser = hokuyo::ParseScip2Uri(laser_uri);
     if (!laser.ok()) {
       std::cerr << "serve: --laser " << laser.status().message() << "\n";
       return 2;
     }
-    StatusOr<Mounting> mount = ParseMounting(flags.GetString("laser-mount"));
+    StatusOr<Mounting> mount = robot_laser_mount ? StatusOr<Mounting>(*robot_laser_mount) : ParseMounting(laser_mount_text);
     if (!mount.ok()) {
       std::cerr << "serve: --laser-mount " << mount.status().message() << "\n";
       return 2;
     }
     laser->robot_from_laser = *mount;
-    laser->stall_timeout_seconds = flags.GetDouble("laser-stall-timeout");
+    laser->stall_timeout_seconds = laser_stall_timeout;
     if (Status s = laser->Validate(); !s.ok()) {
       std::cerr << "serve: " << s.message() << "\n";
       return 2;
@@ -231,7 +273,7 @@ int RunServe(const std::vector<std::string>& args) {
 
   // Cameras: devices of their own beside the main source, each on its own thread.
   std::vector<std::pair<std::string, std::unique_ptr<SensorSource>>> cameras;
-  for (const std::string& given : flags.GetStrings("camera")) {
+  for (const std::string& given : camera_specs) {
     const std::size_t eq = given.find('=');
     if (eq == std::string::npos || eq == 0) {
       std::cerr << "serve: --camera must be NAME=http://HOST/PATH, got '" << given << "'\n";
@@ -247,8 +289,8 @@ int RunServe(const std::vector<std::string>& args) {
                          std::make_unique<device::DeviceSource>(options->sensor_name, camera::MjpegSessionFactory(*options)));
   }
 
-  if (!flags.GetString("thermal").empty()) {
-    StatusOr<thermal::GigeThermalOptions> options = thermal::ParseGigeUri(flags.GetString("thermal"));
+  if (!thermal_uri.empty()) {
+    StatusOr<thermal::GigeThermalOptions> options = thermal::ParseGigeUri(thermal_uri);
     if (!options.ok()) {
       std::cerr << "serve: --thermal " << options.status().message() << "\n";
       return 2;
@@ -316,7 +358,8 @@ int RunServe(const std::vector<std::string>& args) {
     std::cerr << "serve: --thermal-max must be above --thermal-min\n";
     return 2;
   }
-  StatusOr<FusionSetup> fusion = FusionFromFlags(flags, simulator_calibration, simulator_calibration ? ModelSet::kSimulator : ModelSet::kRealPhotos);
+  StatusOr<FusionSetup> fusion = FusionFromFlags(flags, simulator_calibration ? simulator_calibration : robot_calibration,
+                                                 simulator_calibration ? ModelSet::kSimulator : ModelSet::kRealPhotos);
   if (!fusion.ok()) {
     std::cerr << "serve: " << fusion.status().message() << "\n";
     return 1;

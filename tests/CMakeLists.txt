@@ -79,7 +79,7 @@ richmap_test(server_tests
   LIBS richmap_server OpenSSL::SSL OpenSSL::Crypto)
 
 richmap_test(cli_tests
-  SOURCES cli/flags_test.cpp
+  SOURCES cli/flags_test.cpp cli/robot_config_test.cpp
   LIBS richmap_cli_flags)
 
 # The executable's own contract: help exits 0, a bad flag exits non-zero naming it.
@@ -110,9 +110,9 @@ add_test(NAME "richmap map builds every layer and the instances from a simulated
 # The live laser: fake-hokuyo serving a short simulated log, serve --laser mapping it (issue: drivers).
 add_test(NAME "serve --laser scip2:// against fake-hokuyo maps a simulated log live with no odometry"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/live_laser.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/live_laser)
-add_test(NAME "serve --laser survives 1 % corrupt frames and garbage from fake-hokuyo, and maps"
+add_test(NAME "serve --robot (laser and mounting in robot.json) survives 1 % corrupt frames, garbage and a disconnect from fake-hokuyo, and maps"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/live_laser.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/live_laser_faults
-          --corrupt-fraction 0.01 --garbage-fraction 0.01 --disconnect-after 8)
+          --via-robot-json --corrupt-fraction 0.01 --garbage-fraction 0.01 --disconnect-after 8)
 add_test(NAME "serve --camera reads our own MJPEG feed and passes its JPEGs through to its viewers"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/camera_passthrough.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/camera_passthrough)
 set_tests_properties("serve --camera reads our own MJPEG feed and passes its JPEGs through to its viewers" PROPERTIES TIMEOUT 300)

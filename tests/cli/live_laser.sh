@@ -9,6 +9,9 @@
 set -euo pipefail
 richmap=$1 out=$2
 shift 2
+# --via-robot-json: give serve the laser and its mounting in a robot.json instead of flags.
+via_robot=0
+if [ "${1:-}" = "--via-robot-json" ]; then via_robot=1; shift; fi
 rm -rf "$out" && mkdir -p "$out"
 cleanup() { kill $(jobs -p) 2>/dev/null || true; }
 trap cleanup EXIT
@@ -26,7 +29,12 @@ echo "$line"
 address=$(grep -o 'scip2://[0-9.:]*' <<<"$line")
 
 # The simulator's laser sits 0.2 m ahead of the robot's centre, 0.3 m up (config/simulator.json).
-"$richmap" serve --laser "$address" --laser-mount 0.2,0,0.3,0 --port 0 --particles 10 --out-trajectory "$out/live.traj" \
+devices=(--laser "$address" --laser-mount 0.2,0,0.3,0)
+if [ $via_robot = 1 ]; then
+  printf '{"laser": {"uri": "%s", "mount": {"x_meters": 0.2, "z_meters": 0.3}}, "odometry": "none"}\n' "$address" >"$out/robot.json"
+  devices=(--robot "$out/robot.json")
+fi
+"$richmap" serve "${devices[@]}" --port 0 --particles 10 --out-trajectory "$out/live.traj" \
   >"$out/serve.pipe" 2>"$out/serve.err" &
 serve=$!
 exec 4<"$out/serve.pipe"
