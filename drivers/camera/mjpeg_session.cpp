@@ -7,16 +7,14 @@
 #include "drivers/camera/multipart_jpeg.h"
 #include "drivers/replay/frame_codec.h"
 #include "mapping/sensor/jpeg_codec.h"
+#include "drivers/device/clocks.h"
 
 namespace richmap::camera {
+
+using device::HostSeconds;
+using device::MonotonicSeconds;
 namespace {
 
-double HostSeconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-double MonotonicSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 std::string Lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

@@ -5,15 +5,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "drivers/device/clocks.h"
+
 namespace richmap::device {
-namespace {
-
-double HostSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
-
 Status ReconnectPolicy::Validate() const {
   if (!(first_delay_seconds > 0.0) || !(max_delay_seconds >= first_delay_seconds) || !(factor >= 1.0) ||
       !std::isfinite(max_delay_seconds) || !std::isfinite(factor)) {
@@ -32,7 +26,7 @@ class DeviceSource::Link : public DeviceLink {
       SourceStatus& s = source_->status_;
       ++s.messages_delivered;
       s.last_stamp_seconds = stamp;
-      const double now = HostSeconds();
+      const double now = MonotonicSeconds();
       if (source_->last_delivery_host_seconds_ >= 0.0) {
         const double dt = now - source_->last_delivery_host_seconds_;
         if (dt > 0.0) s.rate_hz = s.rate_hz == 0.0 ? 1.0 / dt : 0.9 * s.rate_hz + 0.1 / dt;

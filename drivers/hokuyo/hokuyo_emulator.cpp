@@ -4,15 +4,14 @@
 #include <chrono>
 #include <cmath>
 
-namespace richmap::hokuyo {
-namespace {
+#include "drivers/device/clocks.h"
 
-double MonotonicSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-double HostSeconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+namespace richmap::hokuyo {
+
+using device::HostSeconds;
+using device::MonotonicSeconds;
+
+namespace {
 
 // A log's gap longer than this (a pause in the recording, a corrupt stamp) is not waited out.
 constexpr double kMaxPacedGapSeconds = 60.0;

@@ -4,18 +4,12 @@
 #include <chrono>
 #include <cmath>
 
+#include "drivers/device/clocks.h"
+
 namespace richmap::hokuyo {
-namespace {
 
-double HostSeconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
-double MonotonicSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
+using device::HostSeconds;
+using device::MonotonicSeconds;
 
 Status HokuyoOptions::Validate() const {
   if (host.empty() == serial_path.empty()) return Status::Error("hokuyo: give a TCP host or a serial port, not both");

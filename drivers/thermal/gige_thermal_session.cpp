@@ -12,15 +12,14 @@
 #include <cstring>
 #include <memory>
 
-namespace richmap::thermal {
-namespace {
+#include "drivers/device/clocks.h"
 
-double HostSeconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-double MonotonicSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+namespace richmap::thermal {
+
+using device::HostSeconds;
+using device::MonotonicSeconds;
+
+namespace {
 
 std::string Take(GError** error) {
   std::string message = (error && *error) ? (*error)->message : "unknown error";
