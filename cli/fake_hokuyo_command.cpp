@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "cli/flags.h"
+#include "cli/stop_signals.h"
 #include "drivers/hokuyo/hokuyo_emulator.h"
 #include "drivers/replay/carmen_reader.h"
 #include "drivers/simulator/simulator.h"
@@ -101,11 +102,7 @@ int RunFakeHokuyo(const std::vector<std::string>& args) {
   sweeps.reserve(scans.size());
   for (const LaserScan& s : scans) sweeps.push_back(hokuyo::ToSweep(s, *parameters));
 
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  const sigset_t stop_signals = BlockStopSignals();
 
   hokuyo::HokuyoEmulator emulator(*parameters, std::move(sweeps), options);
   Status started = flags.GetBool("pty") ? emulator.ServePty()
@@ -120,17 +117,14 @@ int RunFakeHokuyo(const std::vector<std::string>& args) {
             << " steps of " << std::setprecision(4) << 360.0 / parameters->steps_per_turn << " deg) at " << address << std::endl;
 
   if (flags.GetBool("exit-when-done")) {
-    // The signals stay blocked: a timed wait for one, or the end of the scans.
-    const timespec tick{0, 100 * 1000 * 1000};
+    // Every scan sent, then --linger more (counted in the wait's 0.1 s checks).
     double done_for = 0.0;
-    for (;;) {
-      if (sigtimedwait(&stop_signals, nullptr, &tick) > 0) break;
+    WaitForStop(stop_signals, [&] {
       if (emulator.counters().finished) done_for += 0.1;
-      if (done_for >= flags.GetDouble("linger")) break;
-    }
+      return done_for >= flags.GetDouble("linger");
+    });
   } else {
-    int signal_number = 0;
-    sigwait(&stop_signals, &signal_number);
+    WaitForStop(stop_signals);
   }
   emulator.Stop();
   const hokuyo::EmulatorCounters c = emulator.counters();

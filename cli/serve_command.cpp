@@ -18,6 +18,7 @@
 #include "cli/fusion_flags.h"
 #include "cli/flags.h"
 #include "cli/robot_config.h"
+#include "cli/stop_signals.h"
 #include "drivers/camera/mjpeg_session.h"
 #include "drivers/device/device_source.h"
 #include "drivers/thermal/gige_thermal_session.h"
@@ -476,11 +477,7 @@ int RunServe(const std::vector<std::string>& args) {
 
   // Block the stop signals in every thread started from here on; the main thread waits
   // for them with sigwait (no polling, no handler races).
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGINT);
-  sigaddset(&stop_signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+  const sigset_t stop_signals = BlockStopSignals();
 
   if (Status s = server.Start(); !s.ok()) {
     std::cerr << s.message() << "\n";
@@ -567,18 +564,12 @@ int RunServe(const std::vector<std::string>& args) {
   if (!http.tls_certificate_pem.empty()) std::cout << " and https://" << shown_host << ":" << server.port() << "/";
   std::cout << "  (Ctrl-C to stop)" << std::endl;
 
-  int signal_number = 0;
-  if (flags.GetBool("exit-when-done")) {
-    // The signals stay blocked: wait for one or for the source's end, whichever comes first.
-    const timespec tick{0, 100 * 1000 * 1000};
-    while (signal_number <= 0) {
-      const SourceStatus::State state = source->CurrentStatus().state;
-      if (state == SourceStatus::State::kFinished || state == SourceStatus::State::kFailed) break;
-      signal_number = sigtimedwait(&stop_signals, nullptr, &tick);
-    }
-  } else {
-    sigwait(&stop_signals, &signal_number);
-  }
+  const int signal_number =
+      flags.GetBool("exit-when-done") ? WaitForStop(stop_signals, [&] {
+        const SourceStatus::State state = source->CurrentStatus().state;
+        return state == SourceStatus::State::kFinished || state == SourceStatus::State::kFailed;
+      })
+                                      : WaitForStop(stop_signals);
   if (signal_number > 0) {
     std::cout << "richmap: stopping (signal " << signal_number << ")" << std::endl;
   } else {

@@ -1,0 +1,37 @@
+#pragma once
+// How a long-running command (serve, fake-hokuyo) waits to stop: SIGINT and SIGTERM are
+// blocked in every thread started after BlockStopSignals(), and the main thread takes them
+// with sigwait — no handler, no races. With a `done` condition the wait also ends when it
+// holds (checked every 0.1 s: a source's end has no descriptor to wait on).
+
+#include <signal.h>
+
+#include <functional>
+
+namespace richmap::cli {
+
+inline sigset_t BlockStopSignals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  return signals;
+}
+
+// The signal that came, or 0 when `done` held first.
+inline int WaitForStop(const sigset_t& signals, const std::function<bool()>& done = nullptr) {
+  if (!done) {
+    int signal_number = 0;
+    sigwait(&signals, &signal_number);
+    return signal_number;
+  }
+  const timespec tick{0, 100 * 1000 * 1000};
+  while (!done()) {
+    const int signal_number = sigtimedwait(&signals, nullptr, &tick);
+    if (signal_number > 0) return signal_number;
+  }
+  return 0;
+}
+
+}  // namespace richmap::cli
