@@ -6,7 +6,8 @@
 //   {"laser": {"uri": "scip2://192.168.0.10", "stall_timeout_seconds": 1,
 //              "mount": {"x_meters": 0.2, "y_meters": 0, "z_meters": 0.3, "yaw_degrees": 0}},
 //    "thermal": {"uri": "gige://169.254.0.10?units=10mK"},
-//    "cameras": [{"name": "front_camera", "uri": "http://10.0.0.9/axis-cgi/mjpg/video.cgi"}],
+//    "cameras": [{"name": "front_camera", "uri": "http://10.0.0.9/axis-cgi/mjpg/video.cgi"},
+//                {"name": "rear_camera", "uri": "v4l2:///dev/video0?width=640&height=480&fps=20"}],
 //    "calibration": "rig.calibration.yaml",
 //    "odometry": "none"}
 

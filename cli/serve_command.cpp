@@ -19,7 +19,7 @@
 #include "cli/flags.h"
 #include "cli/robot_config.h"
 #include "cli/stop_signals.h"
-#include "drivers/camera/mjpeg_session.h"
+#include "drivers/camera/v4l2_session.h"
 #include "drivers/device/device_source.h"
 #include "drivers/thermal/gige_thermal_session.h"
 #include "drivers/hokuyo/hokuyo_session.h"
@@ -121,8 +121,9 @@ int RunServe(const std::vector<std::string>& args) {
                "a live Hokuyo laser: scip2://HOST[:PORT] (Ethernet, port 10940) or scip2:///dev/ttyACM0 (USB); "
                "with no odometry source, the laser-only prior maps it");
   flags.StringList("camera",
-                   "a live visible camera, NAME=http://[USER:PASS@]HOST[:PORT]/PATH (its MJPEG stream; NAME as in the "
-                   "calibration, e.g. front_camera); may be given several times");
+                   "a live visible camera, NAME=http://[USER:PASS@]HOST[:PORT]/PATH (its MJPEG stream) or "
+                   "NAME=v4l2:///dev/videoN[?width=W&height=H&fps=F] (a local UVC camera, its MJPEG passed through); NAME as "
+                   "in the calibration, e.g. front_camera; may be given several times");
   flags.String("thermal", "",
                "a live thermal camera over GigE Vision: gige://ADDRESS_OR_ID[?units=10mK|100mK|raw&kelvin-per-count=K"
                "&kelvin-offset=K&rate=HZ] (FLIR A325: IRFormat TemperatureLinear)");
@@ -277,17 +278,18 @@ int RunServe(const std::vector<std::string>& args) {
   for (const std::string& given : camera_specs) {
     const std::size_t eq = given.find('=');
     if (eq == std::string::npos || eq == 0) {
-      std::cerr << "serve: --camera must be NAME=http://HOST/PATH, got '" << given << "'\n";
+      std::cerr << "serve: --camera must be NAME=http://HOST/PATH or NAME=v4l2:///dev/videoN, got '" << given << "'\n";
       return 2;
     }
-    StatusOr<camera::MjpegOptions> options = camera::ParseHttpCameraUri(given.substr(eq + 1));
-    if (!options.ok()) {
-      std::cerr << "serve: --camera " << options.status().message() << "\n";
+    const std::string name = given.substr(0, eq);
+    std::string description;
+    StatusOr<device::SessionFactory> factory = camera::CameraSessionFactory(name, given.substr(eq + 1), &description);
+    if (!factory.ok()) {
+      std::cerr << "serve: --camera " << factory.status().message() << "\n";
       return 2;
     }
-    options->sensor_name = given.substr(0, eq);
-    cameras.emplace_back("camera " + options->sensor_name + " at " + options->Description(),
-                         std::make_unique<device::DeviceSource>(options->sensor_name, camera::MjpegSessionFactory(*options)));
+    cameras.emplace_back("camera " + name + " at " + description,
+                         std::make_unique<device::DeviceSource>(name, std::move(factory).value()));
   }
 
   if (!thermal_uri.empty()) {

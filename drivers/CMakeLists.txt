@@ -43,8 +43,8 @@ add_library(richmap_hokuyo STATIC hokuyo/scip2_protocol.cpp hokuyo/scip2_device.
   hokuyo/hokuyo_emulator.cpp)
 target_link_libraries(richmap_hokuyo PUBLIC richmap_mapping richmap_device)
 
-# camera/: visible cameras — HTTP MJPEG streams (multipart/x-mixed-replace) run by a DeviceSource.
-add_library(richmap_camera STATIC camera/multipart_jpeg.cpp camera/mjpeg_session.cpp)
+# camera/: visible cameras — HTTP MJPEG streams (multipart/x-mixed-replace) and V4L2 devices, run by a DeviceSource.
+add_library(richmap_camera STATIC camera/multipart_jpeg.cpp camera/mjpeg_session.cpp camera/v4l2_session.cpp)
 target_link_libraries(richmap_camera PUBLIC richmap_mapping richmap_device PRIVATE richmap_replay)
 
 # thermal/: the radiometric thermal camera over GigE Vision, through Aravis (Debian libaravis-dev).

@@ -60,6 +60,7 @@ richmap_test(drivers_tests
     drivers/hokuyo/hokuyo_session_test.cpp
     drivers/device/device_clock_test.cpp
     drivers/camera/mjpeg_test.cpp
+    drivers/camera/v4l2_test.cpp
   LIBS richmap_simulator richmap_replay richmap_codec richmap_hokuyo richmap_camera)
 
 # The thermal camera against Aravis's fake GigE camera: one fake at a time (it owns UDP 3956).
@@ -116,6 +117,10 @@ add_test(NAME "serve --robot (laser and mounting in robot.json) survives 1 % cor
 add_test(NAME "serve --camera reads our own MJPEG feed and passes its JPEGs through to its viewers"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/camera_passthrough.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/camera_passthrough)
 set_tests_properties("serve --camera reads our own MJPEG feed and passes its JPEGs through to its viewers" PROPERTIES TIMEOUT 300)
+# A real UVC camera where the machine has one; skipped (exit 77) where it has none.
+add_test(NAME "serve --camera v4l2:///dev/videoN passes a local camera's frames to the console"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/v4l2_camera.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/v4l2_camera)
+set_tests_properties("serve --camera v4l2:///dev/videoN passes a local camera's frames to the console" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 add_test(NAME "a session serve --record wrote replays to the same occupancy map and instances"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/record_replay.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/record_replay)
 
