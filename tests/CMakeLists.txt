@@ -9,11 +9,11 @@ target_compile_definitions(richmap_catch_main PUBLIC RICHMAP_SOURCE_DIR="${CMAKE
                            RICHMAP_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
 
 function(richmap_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE richmap_catch_main ${T_LIBS})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 300)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 300 ${T_PROPERTIES})
 endfunction()
 
 richmap_test(mapping_tests
@@ -66,7 +66,8 @@ richmap_test(drivers_tests
 # The thermal camera against Aravis's fake GigE camera: one fake at a time (it owns UDP 3956).
 richmap_test(thermal_driver_tests
   SOURCES drivers/thermal/gige_thermal_test.cpp
-  LIBS richmap_thermal)
+  LIBS richmap_thermal
+  PROPERTIES RESOURCE_LOCK gige_fake_camera)
 
 richmap_test(server_tests
   SOURCES
@@ -117,6 +118,10 @@ add_test(NAME "serve --robot (laser and mounting in robot.json) survives 1 % cor
 add_test(NAME "serve --camera reads our own MJPEG feed and passes its JPEGs through to its viewers"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/camera_passthrough.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/camera_passthrough)
 set_tests_properties("serve --camera reads our own MJPEG feed and passes its JPEGs through to its viewers" PROPERTIES TIMEOUT 300)
+add_test(NAME "serve --thermal gige:// streams Aravis's fake camera into the map's temperature layer"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/live_thermal.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/live_thermal)
+set_tests_properties("serve --thermal gige:// streams Aravis's fake camera into the map's temperature layer"
+  PROPERTIES RESOURCE_LOCK gige_fake_camera TIMEOUT 300)
 # A real UVC camera where the machine has one; skipped (exit 77) where it has none.
 add_test(NAME "serve --camera v4l2:///dev/videoN passes a local camera's frames to the console"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/v4l2_camera.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/v4l2_camera)

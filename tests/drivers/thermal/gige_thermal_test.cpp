@@ -61,8 +61,8 @@ TEST_CASE("The GigE Vision thermal driver streams Aravis's fake camera into radi
   auto camera = std::make_unique<FakeCamera>();
   INFO("arv-fake-gv-camera-0.8 is missing: install aravis-tools (make test does)");
   REQUIRE(camera->started());
-  // The fake's counts are a ramp from a few thousand; read as raw counts of 0.01 K from 200 K
-  // they are 20..250 C, a range the mapper accepts.
+  // The fake's counts are a ramp over all 16 bits; read as raw counts of 0.01 K from 200 K they
+  // are -73..582 C, inside what the mapper accepts.
   StatusOr<GigeThermalOptions> options = ParseGigeUri("gige://127.0.0.1?units=raw&kelvin-per-count=0.01&kelvin-offset=200");
   REQUIRE(options.ok());
   device::ReconnectPolicy policy;
