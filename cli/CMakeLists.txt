@@ -3,7 +3,8 @@ add_library(richmap_cli_flags STATIC flags.cpp robot_config.cpp)
 target_link_libraries(richmap_cli_flags PUBLIC richmap_mapping nlohmann_json::nlohmann_json)
 
 add_executable(richmap main.cpp serve_command.cpp sim_command.cpp eval_command.cpp slam_command.cpp map_command.cpp fusion_flags.cpp live_mapper.cpp
-  train_detector_command.cpp detect_command.cpp detection_data.cpp detection_worker.cpp fake_hokuyo_command.cpp map_output.cpp)
+  train_detector_command.cpp detect_command.cpp detection_data.cpp detection_worker.cpp fake_hokuyo_command.cpp map_output.cpp
+  calibrate_command.cpp calibrate_extrinsics_command.cpp)
 target_compile_definitions(richmap PRIVATE RICHMAP_WEBUI_DIR="${CMAKE_SOURCE_DIR}/webui"
                            RICHMAP_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 target_link_libraries(richmap PRIVATE richmap_cli_flags richmap_simulator richmap_replay richmap_hokuyo richmap_camera richmap_thermal richmap_server richmap_export opencv_imgcodecs)

@@ -44,6 +44,9 @@ StatusOr<FusionSetup> FusionFromFlags(const Flags& flags, std::optional<RigCalib
     if (!loaded.ok()) return loaded.status();
     setup.calibration = *loaded;
   }
+  if (setup.calibration) {
+    if (Status s = RequireExtrinsics(*setup.calibration); !s.ok()) return s.WithContext("calibration: ");
+  }
   const std::string mode = flags.GetString("temperature-mode");
   if (mode == "forgetting") {
     setup.temperature_mode = TemperatureUpdate::kExponentialForgetting;

@@ -11,6 +11,9 @@ add_library(richmap_mapping STATIC
   sensor/sensor_health.cpp
   calibration/camera_model.cpp
   calibration/calibration_file.cpp
+  calibration/checkerboard.cpp
+  calibration/intrinsics_solver.cpp
+  calibration/laser_camera_solver.cpp
   evaluation/trajectory_metrics.cpp
   grid/occupancy_grid.cpp
   grid/rich_layers.cpp

@@ -103,6 +103,15 @@ StatusOr<CameraCalibration> ReadCamera(const cv::FileNode& camera, const std::st
   c.intrinsics.k3 = d->size() == 5 ? (*d)[4] : 0.0;
   if (Status s = c.intrinsics.Validate(); !s.ok()) return Status::Error(where + ": " + s.message());
 
+  const bool has_rotation = !camera["laser_to_camera_rotation"].empty(), has_translation = !camera["laser_to_camera_translation"].empty();
+  if (!has_rotation && !has_translation) {
+    c.has_extrinsics = false;
+    return c;
+  }
+  if (has_rotation != has_translation) {
+    return bad(has_rotation ? "laser_to_camera_translation" : "laser_to_camera_rotation",
+               "missing (the extrinsics need both, or neither for intrinsics only)");
+  }
   StatusOr<std::vector<double>> r = numbers("laser_to_camera_rotation", {3, 9});
   if (!r.ok()) return r.status();
   Eigen::Matrix3d rotation;
@@ -122,6 +131,20 @@ StatusOr<CameraCalibration> ReadCamera(const cv::FileNode& camera, const std::st
   return c;
 }
 
+}  // namespace
+
+Status RequireExtrinsics(const RigCalibration& calibration) {
+  for (const auto& [name, camera] : {std::pair<const char*, const std::optional<CameraCalibration>*>{"thermal", &calibration.thermal},
+                                     {"visible", &calibration.visible}}) {
+    if (*camera && !(*camera)->has_extrinsics) {
+      return Status::Error(std::string(name) + ": intrinsics only, no laser_to_camera extrinsics; run `richmap calibrate extrinsics` for this camera");
+    }
+  }
+  return Status::Ok();
+}
+
+namespace {
+
 void WriteCamera(std::ostringstream& out, const char* name, const CameraCalibration& c) {
   const CameraIntrinsics& k = c.intrinsics;
   const Eigen::Matrix3d& r = c.camera_from_laser.linear();
@@ -132,8 +155,9 @@ void WriteCamera(std::ostringstream& out, const char* name, const CameraCalibrat
       << "  camera_matrix: !!opencv-matrix\n    rows: 3\n    cols: 3\n    dt: d\n    data: [" << k.fx << ", 0., "
       << k.cx << ", 0., " << k.fy << ", " << k.cy << ", 0., 0., 1.]\n"
       << "  distortion_coefficients: !!opencv-matrix\n    rows: 1\n    cols: 5\n    dt: d\n    data: [" << k.k1
-      << ", " << k.k2 << ", " << k.p1 << ", " << k.p2 << ", " << k.k3 << "]\n"
-      << "  laser_to_camera_rotation: !!opencv-matrix\n    rows: 3\n    cols: 3\n    dt: d\n    data: [";
+      << ", " << k.k2 << ", " << k.p1 << ", " << k.p2 << ", " << k.k3 << "]\n";
+  if (!c.has_extrinsics) return;
+  out << "  laser_to_camera_rotation: !!opencv-matrix\n    rows: 3\n    cols: 3\n    dt: d\n    data: [";
   for (int i = 0; i < 9; ++i) out << (i ? ", " : "") << r(i / 3, i % 3);
   out << "]\n  laser_to_camera_translation: !!opencv-matrix\n    rows: 3\n    cols: 1\n    dt: d\n    data: ["
       << t.x() << ", " << t.y() << ", " << t.z() << "]\n";

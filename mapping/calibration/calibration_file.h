@@ -13,6 +13,7 @@
 //     distortion_coefficients: !!opencv-matrix {rows: 1, cols: 5, dt: d, data: [k1, k2, p1, p2, k3]}
 //     laser_to_camera_rotation: 3x3 matrix, or a 3-vector (Rodrigues, radians)
 //     laser_to_camera_translation: 3-vector, metres
+// Both extrinsics keys, or neither (intrinsics only, until the extrinsics are calibrated).
 // Matrices may also be plain lists. Parsing takes the text (mapping/ reads no files).
 
 #include <optional>
@@ -29,6 +30,9 @@ namespace richmap {
 struct CameraCalibration {
   CameraIntrinsics intrinsics;
   Eigen::Isometry3d camera_from_laser = Eigen::Isometry3d::Identity();
+  // False: the file gives this camera's intrinsics only (`richmap calibrate intrinsics` wrote
+  // them before `calibrate extrinsics` ran); nothing may project beams into it yet.
+  bool has_extrinsics = true;
 
   // From where the camera and the laser sit on the robot (the simulator knows both).
   static CameraCalibration FromMountings(const CameraIntrinsics& intrinsics, const Mounting& robot_from_camera_body,
@@ -46,6 +50,9 @@ struct RigCalibration {
 // `source_name` (usually the file name) starts every error, which names the bad key:
 // "rig.yaml: thermal.camera_matrix: fx must be positive".
 StatusOr<RigCalibration> ParseCalibration(const std::string& text, const std::string& source_name);
+
+// An error naming each camera whose laser->camera extrinsics are missing: the fusion needs them.
+Status RequireExtrinsics(const RigCalibration& calibration);
 
 // YAML that ParseCalibration reads back to the same values (to 1e-12).
 std::string FormatCalibrationYaml(const RigCalibration& calibration);

@@ -1,0 +1,276 @@
+// richmap calibrate intrinsics|extrinsics: the calibration file `--calibration` reads, made
+// from checkerboard images (and, for the extrinsics, laser scans of the same board). The
+// algorithms are in mapping/calibration/; this file reads images and scans, writes the file
+// and the report, and prints what was found as JSON.
+
+#include <glob.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "cli/calibrate_io.h"
+#include "cli/commands.h"
+#include "cli/detection_data.h"
+#include "cli/file_text.h"
+#include "cli/flags.h"
+#include "mapping/calibration/calibration_file.h"
+#include "mapping/calibration/checkerboard.h"
+#include "mapping/calibration/intrinsics_solver.h"
+#include "mapping/calibration/laser_camera_solver.h"
+
+namespace richmap::cli {
+
+using calibration::BoardSpec;
+using calibration::BoardView;
+using nlohmann::json;
+
+StatusOr<std::vector<std::string>> ListCalibrationImages(const std::string& pattern) {
+  std::vector<std::string> paths;
+  std::error_code error;
+  if (std::filesystem::is_directory(pattern, error)) {
+    StatusOr<std::vector<std::string>> listed = ListImages(pattern);
+    if (!listed.ok()) return listed.status();
+    paths = *listed;
+  } else {
+    glob_t found{};
+    if (::glob(pattern.c_str(), 0, nullptr, &found) == 0) {
+      for (std::size_t i = 0; i < found.gl_pathc; ++i) paths.emplace_back(found.gl_pathv[i]);
+    }
+    globfree(&found);
+  }
+  // Natural order, so RGB2 comes before RGB10 (image i pairs with scan i).
+  std::sort(paths.begin(), paths.end(), [](const std::string& a, const std::string& b) {
+    auto key = [](const std::string& s) {
+      const std::string name = std::filesystem::path(s).filename().string();
+      std::string digits, rest;
+      for (char c : name) (std::isdigit(static_cast<unsigned char>(c)) ? digits : rest) += c;
+      return std::make_tuple(rest, digits.size(), digits);
+    };
+    return key(a) < key(b);
+  });
+  if (paths.empty()) return Status::Error("no images match '" + pattern + "' (a folder, or a quoted glob like 'DIR/*.png')");
+  return paths;
+}
+
+StatusOr<cv::Mat> ReadCalibrationImage(const std::string& path) {
+  cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
+  if (image.empty()) return Status::Error(path + ": not an image OpenCV can read");
+  if (image.depth() != CV_8U && image.depth() != CV_16U) return Status::Error(path + ": pixels must be 8- or 16-bit");
+  if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
+  if (image.channels() == 3 && image.depth() == CV_16U) cv::cvtColor(image, image, cv::COLOR_BGR2GRAY);
+  return image;
+}
+
+Status WriteFileAtomically(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) return Status::Error("cannot write " + temporary + " (does its folder exist, is it writable?)");
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) return Status::Error("cannot rename " + temporary + " to " + path + ": " + error.message());
+  return Status::Ok();
+}
+
+StatusOr<RigCalibration> ExistingCalibration(const std::string& path) {
+  std::error_code error;
+  if (!std::filesystem::exists(path, error)) return RigCalibration{};
+  return LoadCalibrationFile(path);
+}
+
+std::optional<CameraCalibration>* CameraSlot(RigCalibration* rig, const std::string& camera) {
+  return camera == "thermal" ? &rig->thermal : &rig->visible;
+}
+
+json IntrinsicsJson(const CameraIntrinsics& k) {
+  return {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}, {"distortion", {k.k1, k.k2, k.p1, k.p2, k.k3}},
+          {"image_width", k.width}, {"image_height", k.height}};
+}
+
+namespace {
+
+Status CheckCamera(const std::string& camera) {
+  if (camera != "thermal" && camera != "visible") return Status::Error("--camera must be thermal or visible, got '" + camera + "'");
+  return Status::Ok();
+}
+
+// Each view with its corners and the residuals (10x) drawn, and where corners were seen.
+void WriteIntrinsicsReport(const std::string& dir, const std::vector<std::string>& paths, const std::vector<BoardView>& views,
+                           const std::vector<std::size_t>& view_of_path, const calibration::IntrinsicsResult& result,
+                           const BoardSpec& board, cv::Size size) {
+  std::filesystem::create_directories(dir);
+  const CameraIntrinsics& k = result.intrinsics;
+  const cv::Mat camera = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  const cv::Mat distortion = (cv::Mat_<double>(1, 5) << k.k1, k.k2, k.p1, k.p2, k.k3);
+  cv::Mat coverage(size, CV_8UC3, cv::Scalar(30, 30, 30));
+  for (std::size_t p = 0; p < paths.size(); ++p) {
+    StatusOr<cv::Mat> image = ReadCalibrationImage(paths[p]);
+    if (!image.ok()) continue;
+    calibration::PrepareOptions prepare;
+    prepare.min_width_pixels = 0;
+    prepare.thermal = image->depth() == CV_16U;
+    StatusOr<calibration::PreparedImage> shown = calibration::PrepareForCorners(*image, prepare);
+    if (!shown.ok()) continue;
+    cv::Mat canvas;
+    cv::cvtColor(shown->grey, canvas, cv::COLOR_GRAY2BGR);
+    const std::size_t v = view_of_path[p];
+    std::string caption = std::filesystem::path(paths[p]).filename().string();
+    if (v == static_cast<std::size_t>(-1)) {
+      caption += ": board not found";
+    } else {
+      const calibration::ViewFit& fit = result.views[v];
+      cv::drawChessboardCorners(canvas, cv::Size(board.inner_columns, board.inner_rows), views[v].corners, true);
+      if (fit.used) {
+        std::vector<cv::Point2f> projected;
+        cv::projectPoints(board.CornerPoints(), fit.rotation, fit.translation, camera, distortion, projected);
+        for (std::size_t i = 0; i < projected.size(); ++i) {
+          const cv::Point2f& seen = views[v].corners[i];
+          cv::line(canvas, seen, seen + 10.0f * (projected[i] - seen), cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
+          cv::circle(coverage, seen, 2, cv::Scalar(80, 220, 80), -1);
+        }
+        caption += ": RMS " + std::to_string(fit.rms_pixels).substr(0, 5) + " px (residuals 10x, red)";
+      } else {
+        caption += ": dropped, " + fit.why_dropped;
+      }
+    }
+    cv::putText(canvas, caption, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
+    cv::imwrite(dir + "/" + std::filesystem::path(paths[p]).stem().string() + ".report.png", canvas);
+  }
+  cv::putText(coverage, "corners used, all views", {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  cv::imwrite(dir + "/coverage.png", coverage);
+}
+
+int RunIntrinsics(const std::vector<std::string>& args) {
+  Flags flags("calibrate intrinsics", "a camera's intrinsics (pinhole + Brown distortion) from checkerboard images");
+  flags.String("images", "", "a folder, or a quoted glob like 'DIR/*.png' (8- or 16-bit, one camera, one size)", true);
+  flags.String("board", "9x6", "inner corners, COLUMNSxROWS");
+  flags.Double("square-meters", 0.0, "the side of one square, metres");
+  flags.String("camera", "", "thermal or visible: which section of the calibration file this is", true);
+  flags.String("out", "", "the calibration file to write, or to merge into (the other camera's section is kept)", true);
+  flags.String("model", "brown5", "distortion: brown5 (k1 k2 p1 p2 k3) or brown4 (k3 = 0)");
+  flags.Bool("thermal-images", "prepare the images as thermal ones (stretch, denoise, upscale) even if 8-bit; --camera thermal implies it");
+  flags.String("report", "", "a folder for the drawn views (corners, residuals) and the coverage picture");
+  if (std::optional<int> exit = flags.ParseForCommand(args)) return *exit;
+  auto fail = [](const std::string& message) {
+    std::cerr << "calibrate intrinsics: " << message << "\n";
+    return 1;
+  };
+  const std::string camera = flags.GetString("camera");
+  if (Status s = CheckCamera(camera); !s.ok()) return fail(s.message());
+  StatusOr<BoardSpec> board = calibration::ParseBoardSize(flags.GetString("board"), flags.GetDouble("square-meters"));
+  if (!board.ok()) return fail(board.status().message());
+  StatusOr<calibration::DistortionModel> model = calibration::ParseDistortionModel(flags.GetString("model"));
+  if (!model.ok()) return fail(model.status().message());
+  StatusOr<std::vector<std::string>> paths = ListCalibrationImages(flags.GetString("images"));
+  if (!paths.ok()) return fail(paths.status().message());
+  StatusOr<RigCalibration> rig = ExistingCalibration(flags.GetString("out"));
+  if (!rig.ok()) return fail("--out exists but does not read: " + rig.status().message());
+
+  calibration::PrepareOptions prepare;
+  prepare.thermal = camera == "thermal" || flags.GetBool("thermal-images");
+  std::vector<BoardView> views;
+  std::vector<std::size_t> view_of_path;
+  json not_found = json::array();
+  cv::Size size;
+  for (const std::string& path : *paths) {
+    StatusOr<cv::Mat> image = ReadCalibrationImage(path);
+    if (!image.ok()) return fail(image.status().message());
+    if (size.area() == 0) size = image->size();
+    if (image->size() != size) {
+      return fail(path + " is " + std::to_string(image->cols) + "x" + std::to_string(image->rows) + " but " + paths->front() + " is " +
+                  std::to_string(size.width) + "x" + std::to_string(size.height) + ": one camera's images have one size");
+    }
+    const calibration::BoardDetection found = calibration::DetectBoard(*image, *board, prepare);
+    if (!found.found) {
+      not_found.push_back({{"image", path}, {"why", found.why_not}});
+      view_of_path.push_back(static_cast<std::size_t>(-1));
+      // What the detectors were shown, so the user can see why.
+      if (!flags.GetString("report").empty()) {
+        StatusOr<calibration::PreparedImage> seen = calibration::PrepareForCorners(*image, prepare);
+        std::filesystem::create_directories(flags.GetString("report"));
+        if (seen.ok()) cv::imwrite(flags.GetString("report") + "/" + std::filesystem::path(path).stem().string() + ".not-found.png", seen->grey);
+      }
+      continue;
+    }
+    view_of_path.push_back(views.size());
+    views.push_back({std::filesystem::path(path).filename().string(), found.corners});
+  }
+  if (views.empty()) {
+    return fail("no " + flags.GetString("board") + " board found in any of the " + std::to_string(paths->size()) +
+                " images (check --board: it counts inner corners, e.g. 9x6 for a board of 10x7 squares)");
+  }
+  calibration::IntrinsicsOptions options;
+  options.model = *model;
+  StatusOr<calibration::IntrinsicsResult> result = calibration::CalibrateIntrinsics(views, size, *board, options);
+  if (!result.ok()) return fail(result.status().message());
+
+  std::optional<CameraCalibration>* slot = CameraSlot(&*rig, camera);
+  CameraCalibration updated;
+  updated.intrinsics = result->intrinsics;
+  updated.has_extrinsics = false;
+  std::vector<std::string> warnings = result->warnings;
+  if (*slot && (*slot)->has_extrinsics) {
+    updated.camera_from_laser = (*slot)->camera_from_laser;
+    updated.has_extrinsics = true;
+    warnings.push_back("the laser->camera extrinsics already in " + flags.GetString("out") +
+                       " were kept; they were estimated with the old intrinsics, so run calibrate extrinsics again");
+  }
+  *slot = updated;
+  if (Status s = WriteFileAtomically(flags.GetString("out"), FormatCalibrationYaml(*rig)); !s.ok()) return fail(s.message());
+  if (!flags.GetString("report").empty()) {
+    WriteIntrinsicsReport(flags.GetString("report"), *paths, views, view_of_path, *result, *board, size);
+  }
+
+  json dropped = json::array();
+  json per_view = json::array();
+  for (const calibration::ViewFit& v : result->views) {
+    per_view.push_back({{"image", v.name}, {"rms_px", v.rms_pixels}, {"used", v.used}});
+    if (!v.used) dropped.push_back({{"image", v.name}, {"why", v.why_dropped}});
+  }
+  json out = IntrinsicsJson(result->intrinsics);
+  const char* names[] = {"fx", "fy", "cx", "cy", "k1", "k2", "p1", "p2", "k3"};
+  json deviations = json::object();
+  for (std::size_t i = 0; i < result->standard_deviations.size(); ++i) deviations[names[i]] = result->standard_deviations[i];
+  out["camera"] = camera;
+  out["rms_px"] = result->rms_pixels;
+  out["standard_deviations"] = deviations;
+  out["images"] = paths->size();
+  out["views_found"] = views.size();
+  out["views_used"] = result->views_used();
+  out["views_dropped"] = dropped;
+  out["board_not_found"] = not_found;
+  out["per_view"] = per_view;
+  out["warnings"] = warnings;
+  out["out"] = flags.GetString("out");
+  std::cout << out.dump(2) << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int RunCalibrate(const std::vector<std::string>& args) {
+  const std::string usage =
+      "usage: richmap calibrate intrinsics|extrinsics [flags]   (richmap calibrate intrinsics --help)\n";
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::cout << usage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (args[0] == "intrinsics") return RunIntrinsics(rest);
+  if (args[0] == "extrinsics") return RunCalibrateExtrinsics(rest);
+  std::cerr << "calibrate: unknown step '" << args[0] << "'\n" << usage;
+  return 2;
+}
+
+}  // namespace richmap::cli
