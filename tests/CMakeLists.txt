@@ -25,6 +25,7 @@ richmap_test(mapping_tests
     mapping/sensor/sensor_health_test.cpp
     mapping/calibration/camera_model_test.cpp
     mapping/calibration/calibration_file_test.cpp
+    mapping/calibration/calibration_solver_test.cpp
     mapping/fusion/rich_mapper_test.cpp
     mapping/evaluation/trajectory_metrics_test.cpp
     mapping/grid/occupancy_grid_test.cpp

@@ -103,6 +103,21 @@ void NumericJacobian(const Eigen::VectorXd& x, int rows, const Residuals& residu
   j->setFromTriplets(entries.begin(), entries.end());
 }
 
+// Huber weights, and none for a point beyond 5 robust sigmas (MAD) of the rest: a few beams
+// of the wall behind, taken as the board's, would otherwise still pull with their whole
+// distance under Huber.
+void RobustWeights(const Eigen::VectorXd& r, double huber, std::vector<double>* weights) {
+  std::vector<double> magnitudes(static_cast<std::size_t>(r.size()));
+  for (int i = 0; i < r.size(); ++i) magnitudes[static_cast<std::size_t>(i)] = std::abs(r(i));
+  std::vector<double> sorted = magnitudes;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+  const double reject = std::max(3.0 * huber / 2.0, 5.0 * 1.4826 * sorted[sorted.size() / 2]);
+  for (std::size_t i = 0; i < magnitudes.size(); ++i) {
+    const double e = magnitudes[i];
+    (*weights)[i] = e > reject ? 0.0 : (e <= huber ? 1.0 : huber / e);
+  }
+}
+
 std::string AxisName(const Eigen::Vector3d& direction) {
   int axis;
   direction.cwiseAbs().maxCoeff(&axis);
@@ -345,10 +360,7 @@ StatusOr<LaserCameraResult> SolveLaserCamera(const std::vector<LaserCameraView>&
     std::fill(weights.begin(), weights.end(), 1.0);
     Eigen::VectorXd r;
     plane_residuals(x, &r);
-    for (std::size_t i = 0; i < total_points; ++i) {
-      const double e = std::abs(r(static_cast<int>(i)));
-      weights[i] = e <= options.huber_meters ? 1.0 : options.huber_meters / e;
-    }
+    RobustWeights(r, options.huber_meters, &weights);
   }
   // Uncertainty from the unweighted residuals at the solution.
   {
@@ -433,11 +445,11 @@ StatusOr<LaserCameraResult> SolveLaserCamera(const std::vector<LaserCameraView>&
       Eigen::VectorXd r;
       std::fill(joint_weights.begin(), joint_weights.end(), 1.0);
       joint_residuals(joint, &r);
-      const double huber = options.huber_meters / options.laser_sigma_meters;
-      for (int row_index : laser_rows) {
-        const double e = std::abs(r(row_index));
-        joint_weights[static_cast<std::size_t>(row_index)] = e <= huber ? 1.0 : huber / e;
-      }
+      Eigen::VectorXd laser_r(static_cast<int>(laser_rows.size()));
+      for (std::size_t i = 0; i < laser_rows.size(); ++i) laser_r(static_cast<int>(i)) = r(laser_rows[i]);
+      std::vector<double> w(laser_rows.size(), 1.0);
+      RobustWeights(laser_r, options.huber_meters / options.laser_sigma_meters, &w);
+      for (std::size_t i = 0; i < laser_rows.size(); ++i) joint_weights[static_cast<std::size_t>(laser_rows[i])] = w[i];
     }
     x = joint.head<6>();
     for (int v = 0; v < nv; ++v) {
