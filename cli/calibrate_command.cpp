@@ -21,6 +21,9 @@
 #include "cli/detection_data.h"
 #include "cli/file_text.h"
 #include "cli/flags.h"
+#include "drivers/replay/carmen_reader.h"
+#include "mapping/sensor/camera_frame.h"
+#include "mapping/sensor/thermal_frame.h"
 #include "mapping/calibration/calibration_file.h"
 #include "mapping/calibration/checkerboard.h"
 #include "mapping/calibration/intrinsics_solver.h"
@@ -93,9 +96,91 @@ std::optional<CameraCalibration>* CameraSlot(RigCalibration* rig, const std::str
   return camera == "thermal" ? &rig->thermal : &rig->visible;
 }
 
+StatusOr<LogFrames> ReadCalibrationLog(const std::string& path, const std::string& camera) {
+  StatusOr<std::unique_ptr<carmen::CarmenReader>> reader = carmen::CarmenReader::Open(path, carmen::ReaderOptions{});
+  if (!reader.ok()) return reader.status();
+  std::vector<LaserScan> scans;
+  std::vector<std::pair<double, cv::Mat>> frames;
+  while (true) {
+    StatusOr<std::optional<SensorMessage>> next = (*reader)->Next();
+    if (!next.ok()) return next.status();
+    if (!next->has_value()) break;
+    const SensorMessage& m = **next;
+    if (const auto* scan = std::get_if<LaserScan>(&m)) {
+      scans.push_back(*scan);
+    } else if (const auto* thermal = std::get_if<ThermalFrame>(&m); thermal && camera == "thermal") {
+      if (!ValidateThermalFrame(*thermal).ok()) continue;
+      cv::Mat celsius(thermal->height, thermal->width, CV_32FC1);
+      for (int r = 0; r < thermal->height; ++r)
+        for (int c = 0; c < thermal->width; ++c) celsius.at<float>(r, c) = thermal->TemperatureCelsiusAt(c, r);
+      frames.emplace_back(thermal->stamp_seconds, celsius);
+    } else if (const auto* frame = std::get_if<CameraFrame>(&m); frame && camera == "visible" && frame->jpeg) {
+      StatusOr<cv::Mat> bgr = DecodeCameraFrame(*frame);
+      if (bgr.ok()) frames.emplace_back(frame->stamp_seconds, *bgr);
+    }
+  }
+  if (frames.empty()) return Status::Error(path + ": no " + camera + " frames with pixels in the log");
+  LogFrames out;
+  const std::string stem = std::filesystem::path(path).filename().string();
+  for (auto& [stamp, image] : frames) {
+    char name[96];
+    std::snprintf(name, sizeof(name), "%s@%.3f", stem.c_str(), stamp);
+    out.names.emplace_back(name);
+    out.images.push_back(image);
+    // The board is still while the frame is taken: every scan within 150 ms sees it.
+    std::vector<const LaserScan*> near;
+    for (const LaserScan& scan : scans) {
+      if (std::abs(scan.stamp_seconds - stamp) <= 0.15) near.push_back(&scan);
+    }
+    std::sort(near.begin(), near.end(), [&](const LaserScan* a, const LaserScan* b) {
+      return std::abs(a->stamp_seconds - stamp) < std::abs(b->stamp_seconds - stamp);
+    });
+    std::optional<LaserScan> nearest;
+    if (!near.empty()) nearest = calibration::MedianOfStillScans(near);
+    out.scans.push_back(std::move(nearest));
+  }
+  return out;
+}
+
 json IntrinsicsJson(const CameraIntrinsics& k) {
   return {{"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy}, {"distortion", {k.k1, k.k2, k.p1, k.p2, k.k3}},
           {"image_width", k.width}, {"image_height", k.height}};
+}
+
+// The images a step works on: a folder or glob of files, or one camera's frames in a log.
+StatusOr<CalibrationImages> LoadCalibrationImages(const std::string& images_flag, const std::string& log_flag, const std::string& camera) {
+  if (images_flag.empty() == log_flag.empty()) return Status::Error("give the images with --images or --log, one of them");
+  CalibrationImages out;
+  if (!log_flag.empty()) {
+    StatusOr<LogFrames> frames = ReadCalibrationLog(log_flag, camera);
+    if (!frames.ok()) return frames.status();
+    out.names = std::move(frames->names);
+    out.images = std::move(frames->images);
+    out.scans = std::move(frames->scans);
+  } else {
+    StatusOr<std::vector<std::string>> paths = ListCalibrationImages(images_flag);
+    if (!paths.ok()) return paths.status();
+    for (const std::string& path : *paths) {
+      StatusOr<cv::Mat> image = ReadCalibrationImage(path);
+      if (!image.ok()) return image.status();
+      out.names.push_back(path);
+      out.images.push_back(*image);
+    }
+  }
+  for (std::size_t i = 1; i < out.images.size(); ++i) {
+    if (out.images[i].size() != out.images[0].size()) {
+      return Status::Error(out.names[i] + " is " + std::to_string(out.images[i].cols) + "x" + std::to_string(out.images[i].rows) + " but " +
+                           out.names[0] + " is " + std::to_string(out.images[0].cols) + "x" + std::to_string(out.images[0].rows) +
+                           ": one camera's images have one size");
+    }
+  }
+  return out;
+}
+
+std::string ReportStem(const std::string& name) {
+  std::string stem = std::filesystem::path(name).stem().string();
+  for (char& c : stem) if (c == '@' || c == '/') c = '_';
+  return stem;
 }
 
 namespace {
@@ -106,26 +191,24 @@ Status CheckCamera(const std::string& camera) {
 }
 
 // Each view with its corners and the residuals (10x) drawn, and where corners were seen.
-void WriteIntrinsicsReport(const std::string& dir, const std::vector<std::string>& paths, const std::vector<BoardView>& views,
-                           const std::vector<std::size_t>& view_of_path, const calibration::IntrinsicsResult& result,
+void WriteIntrinsicsReport(const std::string& dir, const CalibrationImages& input, const std::vector<BoardView>& views,
+                           const std::vector<std::size_t>& view_of_image, const calibration::IntrinsicsResult& result,
                            const BoardSpec& board, cv::Size size) {
   std::filesystem::create_directories(dir);
   const CameraIntrinsics& k = result.intrinsics;
   const cv::Mat camera = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
   const cv::Mat distortion = (cv::Mat_<double>(1, 5) << k.k1, k.k2, k.p1, k.p2, k.k3);
   cv::Mat coverage(size, CV_8UC3, cv::Scalar(30, 30, 30));
-  for (std::size_t p = 0; p < paths.size(); ++p) {
-    StatusOr<cv::Mat> image = ReadCalibrationImage(paths[p]);
-    if (!image.ok()) continue;
+  for (std::size_t p = 0; p < input.images.size(); ++p) {
     calibration::PrepareOptions prepare;
     prepare.min_width_pixels = 0;
-    prepare.thermal = image->depth() == CV_16U;
-    StatusOr<calibration::PreparedImage> shown = calibration::PrepareForCorners(*image, prepare);
+    prepare.thermal = input.images[p].depth() != CV_8U;
+    StatusOr<calibration::PreparedImage> shown = calibration::PrepareForCorners(input.images[p], prepare);
     if (!shown.ok()) continue;
     cv::Mat canvas;
     cv::cvtColor(shown->grey, canvas, cv::COLOR_GRAY2BGR);
-    const std::size_t v = view_of_path[p];
-    std::string caption = std::filesystem::path(paths[p]).filename().string();
+    const std::size_t v = view_of_image[p];
+    std::string caption = std::filesystem::path(input.names[p]).filename().string();
     if (v == static_cast<std::size_t>(-1)) {
       caption += ": board not found";
     } else {
@@ -145,7 +228,7 @@ void WriteIntrinsicsReport(const std::string& dir, const std::vector<std::string
       }
     }
     cv::putText(canvas, caption, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
-    cv::imwrite(dir + "/" + std::filesystem::path(paths[p]).stem().string() + ".report.png", canvas);
+    cv::imwrite(dir + "/" + ReportStem(input.names[p]) + ".report.png", canvas);
   }
   cv::putText(coverage, "corners used, all views", {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   cv::imwrite(dir + "/coverage.png", coverage);
@@ -153,7 +236,8 @@ void WriteIntrinsicsReport(const std::string& dir, const std::vector<std::string
 
 int RunIntrinsics(const std::vector<std::string>& args) {
   Flags flags("calibrate intrinsics", "a camera's intrinsics (pinhole + Brown distortion) from checkerboard images");
-  flags.String("images", "", "a folder, or a quoted glob like 'DIR/*.png' (8- or 16-bit, one camera, one size)", true);
+  flags.String("images", "", "a folder, or a quoted glob like 'DIR/*.png' (8- or 16-bit, one camera, one size)");
+  flags.String("log", "", "instead of --images: a CARMEN log with this camera's frames (richmap sim --world calibration, serve --record)");
   flags.String("board", "9x6", "inner corners, COLUMNSxROWS");
   flags.Double("square-meters", 0.0, "the side of one square, metres");
   flags.String("camera", "", "thermal or visible: which section of the calibration file this is", true);
@@ -172,42 +256,37 @@ int RunIntrinsics(const std::vector<std::string>& args) {
   if (!board.ok()) return fail(board.status().message());
   StatusOr<calibration::DistortionModel> model = calibration::ParseDistortionModel(flags.GetString("model"));
   if (!model.ok()) return fail(model.status().message());
-  StatusOr<std::vector<std::string>> paths = ListCalibrationImages(flags.GetString("images"));
-  if (!paths.ok()) return fail(paths.status().message());
+  StatusOr<CalibrationImages> input = LoadCalibrationImages(flags.GetString("images"), flags.GetString("log"), camera);
+  if (!input.ok()) return fail(input.status().message());
   StatusOr<RigCalibration> rig = ExistingCalibration(flags.GetString("out"));
   if (!rig.ok()) return fail("--out exists but does not read: " + rig.status().message());
 
   calibration::PrepareOptions prepare;
   prepare.thermal = camera == "thermal" || flags.GetBool("thermal-images");
   std::vector<BoardView> views;
-  std::vector<std::size_t> view_of_path;
+  std::vector<std::size_t> view_of_image;
   json not_found = json::array();
-  cv::Size size;
-  for (const std::string& path : *paths) {
-    StatusOr<cv::Mat> image = ReadCalibrationImage(path);
-    if (!image.ok()) return fail(image.status().message());
-    if (size.area() == 0) size = image->size();
-    if (image->size() != size) {
-      return fail(path + " is " + std::to_string(image->cols) + "x" + std::to_string(image->rows) + " but " + paths->front() + " is " +
-                  std::to_string(size.width) + "x" + std::to_string(size.height) + ": one camera's images have one size");
-    }
-    const calibration::BoardDetection found = calibration::DetectBoard(*image, *board, prepare);
+  const cv::Size size = input->images.front().size();
+  for (std::size_t i = 0; i < input->images.size(); ++i) {
+    const calibration::BoardDetection found = calibration::DetectBoard(input->images[i], *board, prepare);
     if (!found.found) {
-      not_found.push_back({{"image", path}, {"why", found.why_not}});
-      view_of_path.push_back(static_cast<std::size_t>(-1));
-      // What the detectors were shown, so the user can see why.
-      if (!flags.GetString("report").empty()) {
-        StatusOr<calibration::PreparedImage> seen = calibration::PrepareForCorners(*image, prepare);
-        std::filesystem::create_directories(flags.GetString("report"));
-        if (seen.ok()) cv::imwrite(flags.GetString("report") + "/" + std::filesystem::path(path).stem().string() + ".not-found.png", seen->grey);
-      }
+      not_found.push_back({{"image", input->names[i]}, {"why", found.why_not}});
+      view_of_image.push_back(static_cast<std::size_t>(-1));
       continue;
     }
-    view_of_path.push_back(views.size());
-    views.push_back({std::filesystem::path(path).filename().string(), found.corners});
+    view_of_image.push_back(views.size());
+    views.push_back({std::filesystem::path(input->names[i]).filename().string(), found.corners});
   }
   if (views.empty()) {
-    return fail("no " + flags.GetString("board") + " board found in any of the " + std::to_string(paths->size()) +
+    if (!flags.GetString("report").empty()) {
+      // What the detectors were shown, so the user can see why.
+      std::filesystem::create_directories(flags.GetString("report"));
+      for (std::size_t i = 0; i < input->images.size(); ++i) {
+        StatusOr<calibration::PreparedImage> seen = calibration::PrepareForCorners(input->images[i], prepare);
+        if (seen.ok()) cv::imwrite(flags.GetString("report") + "/" + ReportStem(input->names[i]) + ".not-found.png", seen->grey);
+      }
+    }
+    return fail("no " + flags.GetString("board") + " board found in any of the " + std::to_string(input->images.size()) +
                 " images (check --board: it counts inner corners, e.g. 9x6 for a board of 10x7 squares)");
   }
   calibration::IntrinsicsOptions options;
@@ -228,9 +307,7 @@ int RunIntrinsics(const std::vector<std::string>& args) {
   }
   *slot = updated;
   if (Status s = WriteFileAtomically(flags.GetString("out"), FormatCalibrationYaml(*rig)); !s.ok()) return fail(s.message());
-  if (!flags.GetString("report").empty()) {
-    WriteIntrinsicsReport(flags.GetString("report"), *paths, views, view_of_path, *result, *board, size);
-  }
+  if (!flags.GetString("report").empty()) WriteIntrinsicsReport(flags.GetString("report"), *input, views, view_of_image, *result, *board, size);
 
   json dropped = json::array();
   json per_view = json::array();
@@ -245,7 +322,7 @@ int RunIntrinsics(const std::vector<std::string>& args) {
   out["camera"] = camera;
   out["rms_px"] = result->rms_pixels;
   out["standard_deviations"] = deviations;
-  out["images"] = paths->size();
+  out["images"] = input->images.size();
   out["views_found"] = views.size();
   out["views_used"] = result->views_used();
   out["views_dropped"] = dropped;

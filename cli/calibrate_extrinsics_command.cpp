@@ -25,6 +25,7 @@ using nlohmann::json;
 // One scan per line: STAMP ANGLE_MIN ANGLE_INCREMENT ANGLE_MAX UNIT_CODE COUNT R1 R2 ... (radians,
 // metres; commas or spaces). Only the first `wanted` lines are read: scan i pairs with image i.
 StatusOr<std::vector<calibration::PlanarScan>> ReadScans(const std::string& path, std::size_t wanted, bool clockwise) {
+  // (clockwise: the caller flips the angles after reading.)
   StatusOr<std::string> text = ReadTextFile(path);
   if (!text.ok()) return text.status();
   std::vector<calibration::PlanarScan> scans;
@@ -64,25 +65,24 @@ StatusOr<std::vector<calibration::PlanarScan>> ReadScans(const std::string& path
 
 struct Attempt {
   std::vector<calibration::LaserCameraView> views;
-  std::vector<std::string> view_images;  // path of each view
+  std::vector<std::size_t> view_index;  // each view's image
   json skipped = json::array();
   StatusOr<calibration::LaserCameraResult> result = Status::Error("not run");
 };
 
-Attempt Solve(const std::vector<std::string>& paths, const std::vector<cv::Mat>& images, const std::string& scans_path, bool clockwise,
-              const BoardSpec& board, const CameraIntrinsics& intrinsics, const calibration::BoardSegmentOptions& segment_options,
-              const calibration::LaserCameraOptions& options, bool thermal, Status* fatal) {
+Attempt Solve(const CalibrationImages& input, const std::vector<std::optional<calibration::PlanarScan>>& scans, const BoardSpec& board,
+              const CameraIntrinsics& intrinsics, const calibration::BoardSegmentOptions& segment_options,
+              const calibration::LaserCameraOptions& options, bool thermal) {
   Attempt attempt;
-  StatusOr<std::vector<calibration::PlanarScan>> scans = ReadScans(scans_path, paths.size(), clockwise);
-  if (!scans.ok()) {
-    *fatal = scans.status();
-    return attempt;
-  }
   calibration::PrepareOptions prepare;
   prepare.thermal = thermal;
-  for (std::size_t i = 0; i < paths.size(); ++i) {
-    const std::string name = std::filesystem::path(paths[i]).filename().string();
-    const calibration::BoardDetection found = calibration::DetectBoard(images[i], board, prepare);
+  for (std::size_t i = 0; i < input.images.size(); ++i) {
+    const std::string name = std::filesystem::path(input.names[i]).filename().string();
+    if (!scans[i]) {
+      attempt.skipped.push_back({{"image", name}, {"why", "no scan within 50 ms of the frame"}});
+      continue;
+    }
+    const calibration::BoardDetection found = calibration::DetectBoard(input.images[i], board, prepare);
     if (!found.found) {
       attempt.skipped.push_back({{"image", name}, {"why", found.why_not}});
       continue;
@@ -92,13 +92,13 @@ Attempt Solve(const std::vector<std::string>& paths, const std::vector<cv::Mat>&
       attempt.skipped.push_back({{"image", name}, {"why", pose.status().message()}});
       continue;
     }
-    StatusOr<std::vector<Eigen::Vector2d>> on_board = calibration::FindBoardInScan((*scans)[i], *pose, board, segment_options);
+    StatusOr<std::vector<Eigen::Vector2d>> on_board = calibration::FindBoardInScan(*scans[i], *pose, board, segment_options);
     if (!on_board.ok()) {
-      attempt.skipped.push_back({{"image", name}, {"why", "scan " + std::to_string(i + 1) + ": " + on_board.status().message()}});
+      attempt.skipped.push_back({{"image", name}, {"why", "its scan: " + on_board.status().message()}});
       continue;
     }
     attempt.views.push_back({name, found.corners, *pose, *on_board});
-    attempt.view_images.push_back(paths[i]);
+    attempt.view_index.push_back(i);
   }
   attempt.result = calibration::SolveLaserCamera(attempt.views, board, intrinsics, options);
   return attempt;
@@ -106,20 +106,20 @@ Attempt Solve(const std::vector<std::string>& paths, const std::vector<cv::Mat>&
 
 // Each view with the laser's board points drawn where the calibration puts them (green), and
 // the corners.
-void WriteReport(const std::string& dir, const Attempt& attempt, const std::vector<cv::Mat>& images, const std::vector<std::string>& paths,
-                 const BoardSpec& board, const CameraIntrinsics& k, const calibration::LaserCameraResult& result) {
+void WriteReport(const std::string& dir, const Attempt& attempt, const CalibrationImages& input, const BoardSpec& board,
+                 const CameraIntrinsics& k, const calibration::LaserCameraResult& result) {
   std::filesystem::create_directories(dir);
   const cv::Mat camera = (cv::Mat_<double>(3, 3) << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
   const cv::Mat distortion = (cv::Mat_<double>(1, 5) << k.k1, k.k2, k.p1, k.p2, k.k3);
   for (std::size_t v = 0; v < attempt.views.size(); ++v) {
-    const std::size_t index = static_cast<std::size_t>(std::find(paths.begin(), paths.end(), attempt.view_images[v]) - paths.begin());
+    const cv::Mat& image = input.images[attempt.view_index[v]];
     calibration::PrepareOptions prepare;
     prepare.min_width_pixels = 0;
-    prepare.thermal = images[index].depth() == CV_16U;
-    StatusOr<calibration::PreparedImage> shown = calibration::PrepareForCorners(images[index], prepare);
+    prepare.thermal = image.depth() != CV_8U;
+    StatusOr<calibration::PreparedImage> shown = calibration::PrepareForCorners(image, prepare);
     if (!shown.ok()) continue;
     cv::Mat canvas;
-    if (images[index].type() == CV_8UC3) canvas = images[index].clone();
+    if (image.type() == CV_8UC3) canvas = image.clone();
     else cv::cvtColor(shown->grey, canvas, cv::COLOR_GRAY2BGR);
     cv::drawChessboardCorners(canvas, cv::Size(board.inner_columns, board.inner_rows), attempt.views[v].corners, true);
     std::vector<cv::Point3f> points;
@@ -133,7 +133,7 @@ void WriteReport(const std::string& dir, const Attempt& attempt, const std::vect
     const std::string caption = attempt.views[v].name + ": laser-to-plane RMS " +
                                 std::to_string(100 * result.view_plane_rms_meters[v]).substr(0, 4) + " cm";
     cv::putText(canvas, caption, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
-    cv::imwrite(dir + "/" + std::filesystem::path(attempt.view_images[v]).stem().string() + ".laser.png", canvas);
+    cv::imwrite(dir + "/" + ReportStem(input.names[attempt.view_index[v]]) + ".laser.png", canvas);
   }
 }
 
@@ -143,8 +143,10 @@ int RunCalibrateExtrinsics(const std::vector<std::string>& args) {
   Flags flags("calibrate extrinsics",
               "the laser->camera transform (Zhang & Pless 2004: linear, Levenberg-Marquardt, joint with the reprojection error) "
               "from images and scans of one checkerboard");
-  flags.String("images", "", "a folder, or a quoted glob like 'DIR/*.png'; image i pairs with scan i", true);
-  flags.String("scans", "", "the scans, one per line: STAMP ANGLE_MIN ANGLE_INCREMENT ANGLE_MAX UNIT COUNT R1 R2 ...", true);
+  flags.String("images", "", "a folder, or a quoted glob like 'DIR/*.png'; image i pairs with scan i of --scans");
+  flags.String("scans", "", "with --images: the scans, one per line: STAMP ANGLE_MIN ANGLE_INCREMENT ANGLE_MAX UNIT COUNT R1 R2 ...");
+  flags.String("log", "", "instead of --images and --scans: a CARMEN log with the camera's frames and the laser's scans "
+               "(richmap sim --world calibration, serve --record); each frame pairs with the scan within 50 ms");
   flags.String("camera", "", "thermal or visible", true);
   flags.String("board", "9x6", "inner corners, COLUMNSxROWS");
   flags.Double("square-meters", 0.0, "the side of one square, metres");
@@ -172,17 +174,11 @@ int RunCalibrateExtrinsics(const std::vector<std::string>& args) {
   const std::optional<CameraCalibration>* have = CameraSlot(&*source, camera);
   if (!*have) return fail(intrinsics_path + " has no " + camera + " section: run calibrate intrinsics first");
   const CameraIntrinsics intrinsics = (*have)->intrinsics;
-  StatusOr<std::vector<std::string>> paths = ListCalibrationImages(flags.GetString("images"));
-  if (!paths.ok()) return fail(paths.status().message());
-  std::vector<cv::Mat> images;
-  for (const std::string& path : *paths) {
-    StatusOr<cv::Mat> image = ReadCalibrationImage(path);
-    if (!image.ok()) return fail(image.status().message());
-    if (image->cols != intrinsics.width || image->rows != intrinsics.height) {
-      return fail(path + " is " + std::to_string(image->cols) + "x" + std::to_string(image->rows) + ", the intrinsics are for " +
-                  std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
-    }
-    images.push_back(*image);
+  StatusOr<CalibrationImages> input = LoadCalibrationImages(flags.GetString("images"), flags.GetString("log"), camera);
+  if (!input.ok()) return fail(input.status().message());
+  if (input->images.front().cols != intrinsics.width || input->images.front().rows != intrinsics.height) {
+    return fail(input->names.front() + " is " + std::to_string(input->images.front().cols) + "x" + std::to_string(input->images.front().rows) +
+                ", the intrinsics are for " + std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height));
   }
   calibration::BoardSegmentOptions segment;
   segment.max_sensor_separation_meters = flags.GetDouble("max-separation-meters");
@@ -198,25 +194,31 @@ int RunCalibrateExtrinsics(const std::vector<std::string>& args) {
   options.joint_refinement = !flags.GetBool("no-joint");
   const std::string direction = flags.GetString("scan-direction");
   if (direction != "ccw" && direction != "cw") return fail("--scan-direction must be ccw or cw");
-  const std::vector<bool> tries = {direction == "cw"};
-  std::optional<Attempt> best, failed;
-  bool best_clockwise = false;
-  json tried = json::object();
-  for (bool clockwise : tries) {
-    Status fatal = Status::Ok();
-    Attempt attempt = Solve(*paths, images, flags.GetString("scans"), clockwise, *board, intrinsics, segment, options, camera == "thermal", &fatal);
-    if (!fatal.ok()) return fail(fatal.message());
-    tried[clockwise ? "cw" : "ccw"] = attempt.result.ok() ? json(attempt.result->laser_plane_rms_meters) : json(attempt.result.status().message());
-    if (attempt.result.ok() && (!best || attempt.result->laser_plane_rms_meters < best->result->laser_plane_rms_meters)) {
-      best = std::move(attempt);
-      best_clockwise = clockwise;
-    } else if (!attempt.result.ok()) {
-      failed = std::move(attempt);
+  std::vector<std::optional<calibration::PlanarScan>> scans;
+  if (!flags.GetString("log").empty()) {
+    bool any = false;
+    for (const std::optional<LaserScan>& scan : input->scans) {
+      scans.push_back(scan ? std::optional<calibration::PlanarScan>(calibration::PlanarScan::From(*scan)) : std::nullopt);
+      any |= scan.has_value();
+    }
+    if (!any) return fail(flags.GetString("log") + ": no laser scan within 50 ms of any " + camera + " frame");
+  } else {
+    if (flags.GetString("scans").empty()) return fail("--images needs --scans (or give a --log with both)");
+    StatusOr<std::vector<calibration::PlanarScan>> read = ReadScans(flags.GetString("scans"), input->images.size(), false);
+    if (!read.ok()) return fail(read.status().message());
+    for (calibration::PlanarScan& scan : *read) scans.emplace_back(std::move(scan));
+  }
+  if (direction == "cw") {
+    for (auto& scan : scans) {
+      if (!scan) continue;
+      scan->first_angle_radians = -scan->first_angle_radians;
+      scan->angle_step_radians = -scan->angle_step_radians;
     }
   }
-  if (!best) {
-    return fail(failed->result.status().message() + " (views with the board in image and scan: " + std::to_string(failed->views.size()) +
-                "; skipped: " + failed->skipped.dump() + ")");
+  std::optional<Attempt> best(Solve(*input, scans, *board, intrinsics, segment, options, camera == "thermal"));
+  if (!best->result.ok()) {
+    return fail(best->result.status().message() + " (views with the board in image and scan: " + std::to_string(best->views.size()) +
+                "; skipped: " + best->skipped.dump() + ")");
   }
   const calibration::LaserCameraResult& result = *best->result;
 
@@ -230,7 +232,7 @@ int RunCalibrateExtrinsics(const std::vector<std::string>& args) {
   if (Status s = updated.Validate(); !s.ok()) return fail("the result does not hold: " + s.message());
   *slot = updated;
   if (Status s = WriteFileAtomically(flags.GetString("out"), FormatCalibrationYaml(*rig)); !s.ok()) return fail(s.message());
-  if (!flags.GetString("report").empty()) WriteReport(flags.GetString("report"), *best, images, *paths, *board, intrinsics, result);
+  if (!flags.GetString("report").empty()) WriteReport(flags.GetString("report"), *best, *input, *board, intrinsics, result);
 
   auto matrix = [](const Eigen::Matrix3d& r) {
     json m = json::array();
@@ -258,8 +260,8 @@ int RunCalibrateExtrinsics(const std::vector<std::string>& args) {
               {"linear_estimate_translation", {result.linear_estimate.translation().x(), result.linear_estimate.translation().y(), result.linear_estimate.translation().z()}},
               {"rotation_sigma_deg", {result.rotation_sigma_degrees[0], result.rotation_sigma_degrees[1], result.rotation_sigma_degrees[2]}},
               {"translation_sigma_m", {result.translation_sigma_meters[0], result.translation_sigma_meters[1], result.translation_sigma_meters[2]}},
-              {"scan_direction", best_clockwise ? "cw" : "ccw"},
-              {"images", paths->size()},
+              {"scan_direction", direction},
+              {"images", input->images.size()},
               {"views_used", best->views.size()},
               {"skipped", best->skipped},
               {"per_view", per_view},

@@ -7,6 +7,7 @@
 #include "cli/file_text.h"
 #include "cli/flags.h"
 #include "drivers/replay/carmen_format.h"
+#include "drivers/simulator/calibration_scene.h"
 #include "drivers/simulator/simulator.h"
 
 namespace richmap::cli {
@@ -49,6 +50,46 @@ Status WriteLabelledFrame(const std::string& dir, const std::string& world, std:
   return Status::Ok();
 }
 
+// `--world calibration`: every pose's readings, stamped alike, and the robot's (fixed) pose.
+int WriteCalibrationScene(const sim::SimulatorOptions& sensors, int poses, std::uint64_t seed, std::ofstream& log,
+                          std::ofstream& truth, const std::string& log_path) {
+  sim::CalibrationSceneOptions options;
+  options.poses = poses;
+  if (Status s = options.Validate(); !s.ok()) {
+    std::cerr << "sim: " << s.message() << "\n";
+    return 2;
+  }
+  sim::CalibrationScene scene(sensors, options, seed);
+  const std::string host = "richmap-sim";
+  log << "# richmap sim: calibration scene, " << poses << " board poses, 9x6 inner corners, 0.10 m squares, seed " << seed << "\n";
+  for (int i = 0; i < scene.pose_count(); ++i) {
+    double stamp = 0.0;
+    for (const SensorMessage& m : scene.Readings(i)) {
+      stamp = StampSeconds(m);
+      if (const auto* scan = std::get_if<LaserScan>(&m)) {
+        log << carmen::FormatRobotLaser(*scan, Rigid2{}, host) << "\n";
+      } else if (const auto* thermal = std::get_if<ThermalFrame>(&m)) {
+        StatusOr<std::string> line = carmen::FormatThermal(*thermal, host);
+        if (!line.ok()) {
+          std::cerr << "sim: " << line.status().message() << "\n";
+          return 1;
+        }
+        log << *line << "\n";
+      } else if (const auto* frame = std::get_if<CameraFrame>(&m)) {
+        log << carmen::FormatCamera(*frame, true, host) << "\n";
+      }
+    }
+    if (truth.is_open()) truth << stamp << " 0 0 0\n";
+  }
+  log.flush();
+  if (!log) {
+    std::cerr << "sim: writing " << log_path << " failed\n";
+    return 1;
+  }
+  std::cerr << "sim: calibration scene, " << scene.pose_count() << " board poses -> " << log_path << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int RunSim(const std::vector<std::string>& args) {
@@ -58,7 +99,10 @@ int RunSim(const std::vector<std::string>& args) {
               "thermal and visible cameras (docs/log-format.md). Also the true pose at every message stamp\n"
               "as `t x y theta` lines, and the cameras' calibration. Deterministic for a seed; runs as fast\n"
               "as the CPU allows.");
-  flags.String("world", "warehouse", "built-in world (warehouse, corridor) or a world JSON file");
+  flags.String("world", "warehouse",
+               "built-in world (warehouse, corridor), a world JSON file, or calibration: the robot standing while a heated\n"
+               "                            9x6 checkerboard of 0.10 m squares is carried through --calibration-poses poses");
+  flags.Int("calibration-poses", 40, "--world calibration: how many board poses (one laser scan, thermal and visible frame each)");
   flags.Double("duration", 120.0, "simulated seconds");
   flags.Int("seed", 1, "random seed (noise of every sensor)");
   flags.String("out-log", "", "CARMEN log to write", /*required=*/true);
@@ -80,7 +124,8 @@ int RunSim(const std::vector<std::string>& args) {
     std::cerr << "sim: --duration must be in (0, 1e6] seconds\n";
     return 2;
   }
-  StatusOr<sim::World> world = sim::LoadWorld(flags.GetString("world"));
+  const bool calibration_scene = flags.GetString("world") == "calibration";
+  StatusOr<sim::World> world = sim::LoadWorld(calibration_scene ? std::string("warehouse") : flags.GetString("world"));
   if (!world.ok()) {
     std::cerr << "sim: " << world.status().message() << "\n";
     return 1;
@@ -146,6 +191,8 @@ int RunSim(const std::vector<std::string>& args) {
   }
   const double min_box_pixels = static_cast<double>(flags.GetInt("min-box-pixels"));
   const auto seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
+  if (calibration_scene) return WriteCalibrationScene(*options, static_cast<int>(flags.GetInt("calibration-poses")), seed, log, truth,
+                                                      flags.GetString("out-log"));
   log << "# richmap sim: world " << world->name << ", seed " << seed << ", " << duration << " s"
       << (options->odometry.enabled ? "" : ", no odometry (poses zeroed)") << "\n";
   const std::string world_name = world->name;

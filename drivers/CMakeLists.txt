@@ -19,6 +19,7 @@ add_library(richmap_simulator STATIC
   simulator/camera_renderer.cpp
   simulator/simulator.cpp
   simulator/simulator_source.cpp
+  simulator/calibration_scene.cpp
 )
 target_include_directories(richmap_simulator PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(richmap_simulator PUBLIC richmap_mapping nlohmann_json::nlohmann_json Threads::Threads)

@@ -123,6 +123,10 @@ add_test(NAME "serve --thermal gige:// streams Aravis's fake camera into the map
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/live_thermal.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/live_thermal)
 set_tests_properties("serve --thermal gige:// streams Aravis's fake camera into the map's temperature layer"
   PROPERTIES RESOURCE_LOCK gige_fake_camera TIMEOUT 300)
+add_test(NAME "calibrate recovers both cameras' intrinsics and laser extrinsics on the simulator's calibration scene, and refuses bad input"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_scene.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/calibrate_scene)
+set_tests_properties("calibrate recovers both cameras' intrinsics and laser extrinsics on the simulator's calibration scene, and refuses bad input"
+  PROPERTIES TIMEOUT 600)
 # A real UVC camera where the machine has one; skipped (exit 77) where it has none.
 add_test(NAME "serve --camera v4l2:///dev/videoN passes a local camera's frames to the console"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/v4l2_camera.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/v4l2_camera)

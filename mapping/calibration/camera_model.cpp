@@ -36,6 +36,19 @@ Status CameraIntrinsics::Validate() const {
   return Status::Ok();
 }
 
+CameraModel::CameraModel(const CameraIntrinsics& intrinsics) : intrinsics_(intrinsics) {
+  // d/dr of r (1 + k1 r^2 + k2 r^4 + k3 r^6): where it first stops being positive, the lens
+  // model folds back. Searched out to r = 2 (63 degrees off axis), the old fixed limit.
+  const double k1 = intrinsics.k1, k2 = intrinsics.k2, k3 = intrinsics.k3;
+  for (double r = 0.0; r <= 2.0; r += 0.002) {
+    const double r2 = r * r;
+    if (1.0 + 3.0 * k1 * r2 + 5.0 * k2 * r2 * r2 + 7.0 * k3 * r2 * r2 * r2 <= 0.0) {
+      max_radius_squared_ = r2;
+      break;
+    }
+  }
+}
+
 Eigen::Vector2d CameraModel::Distort(const Eigen::Vector2d& n) const {
   const auto& k = intrinsics_;
   const double x = n.x(), y = n.y();
@@ -50,7 +63,7 @@ std::optional<Eigen::Vector2d> CameraModel::Project(const Eigen::Vector3d& p) co
   const Eigen::Vector2d n(p.x() / p.z(), p.y() / p.z());
   // Far off-axis points wrap around under radial distortion; refuse them rather than
   // return a pixel that the lens cannot produce.
-  if (n.squaredNorm() > 4.0) return std::nullopt;
+  if (n.squaredNorm() > max_radius_squared_) return std::nullopt;
   const Eigen::Vector2d d = Distort(n);
   return Eigen::Vector2d(intrinsics_.fx * d.x() + intrinsics_.cx,
                          intrinsics_.fy * d.y() + intrinsics_.cy);

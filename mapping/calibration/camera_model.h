@@ -26,13 +26,15 @@ struct CameraIntrinsics {
 
 class CameraModel {
  public:
-  explicit CameraModel(const CameraIntrinsics& intrinsics) : intrinsics_(intrinsics) {}
+  explicit CameraModel(const CameraIntrinsics& intrinsics);
 
   const CameraIntrinsics& intrinsics() const { return intrinsics_; }
 
   // Pixel coordinates (column, row) of a point in the optical frame, in OpenCV's
   // convention (the centre of pixel (c, r) is at (c, r)); nullopt when the point is not in
-  // front of the camera.
+  // front of the camera, or lies beyond the radius where the radial distortion stops growing
+  // (a polynomial fitted to a lens's middle can turn back beyond it and would put a point far
+  // off-axis inside the image).
   std::optional<Eigen::Vector2d> Project(const Eigen::Vector3d& point_in_camera) const;
   // Same, and nullopt also when the pixel falls outside the image's pixels.
   std::optional<Eigen::Vector2d> ProjectInside(const Eigen::Vector3d& point_in_camera) const;
@@ -45,6 +47,7 @@ class CameraModel {
 
  private:
   CameraIntrinsics intrinsics_;
+  double max_radius_squared_ = 4.0;  // normalised, undistorted
 };
 
 // The rotation from a camera's body frame (x forward, y left, z up — as its Mounting is

@@ -52,8 +52,12 @@ StatusOr<PreparedImage> PrepareForCorners(const cv::Mat& image, const PrepareOpt
     cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
   } else if (image.type() == CV_8UC1 || image.type() == CV_16UC1) {
     grey = image;
+  } else if (image.type() == CV_32FC1) {
+    // Degrees (a radiometric frame): to 16 bits at 10 mK a count, as a camera would send them.
+    if (!cv::checkRange(image, true, nullptr, -100.0, 600.0)) return Status::Error("a temperature image holds values outside -100..600 C");
+    image.convertTo(grey, CV_16U, 100.0, 27315.0);
   } else {
-    return Status::Error("the image must be 8-bit grey or colour, or 16-bit grey");
+    return Status::Error("the image must be 8-bit grey or colour, 16-bit grey or 32-bit degrees");
   }
   cv::Mat eight;
   if (options.local_contrast) {

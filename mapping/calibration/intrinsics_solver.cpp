@@ -135,6 +135,15 @@ StatusOr<IntrinsicsResult> CalibrateIntrinsics(const std::vector<BoardView>& vie
   if (result.standard_deviations.size() >= 2 && result.standard_deviations[0] > 0.01 * in.fx) {
     result.warnings.push_back("fx is uncertain by more than 1 % (" + std::to_string(result.standard_deviations[0]).substr(0, 6) + " px): tilt the board more");
   }
+  const char* distortion_names[] = {"k1", "k2", "p1", "p2", "k3"};
+  const double distortion_values[] = {in.k1, in.k2, in.p1, in.p2, in.k3};
+  for (int i = 0; i < 5 && 4 + i < static_cast<int>(result.standard_deviations.size()); ++i) {
+    const double sigma = result.standard_deviations[static_cast<std::size_t>(4 + i)];
+    if (sigma > 0.05 && sigma > 0.5 * std::abs(distortion_values[i])) {
+      result.warnings.push_back(std::string(distortion_names[i]) + " is not constrained by these views (" + std::to_string(distortion_values[i]).substr(0, 7) +
+                                " +- " + std::to_string(sigma).substr(0, 6) + ")" + (i == 4 ? ": --model brown4 fits a narrow lens better" : ""));
+    }
+  }
   cv::Rect2f covered;
   bool first = true;
   for (std::size_t i : usable) {

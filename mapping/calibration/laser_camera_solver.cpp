@@ -170,6 +170,34 @@ std::vector<Eigen::Vector2d> PlanarScan::Points(std::vector<int>* beam_of_point)
   return points;
 }
 
+PlanarScan PlanarScan::From(const LaserScan& scan) {
+  PlanarScan planar;
+  planar.first_angle_radians = scan.angle_min_radians;
+  planar.angle_step_radians = scan.angle_increment_radians;
+  planar.min_range_meters = std::max(0.05, scan.min_range_meters);
+  planar.max_range_meters = scan.max_range_meters;
+  for (std::size_t i = 0; i < scan.beam_count(); ++i) planar.ranges_meters.push_back(scan.HasReturn(i) ? scan.range_meters[i] : -1.0);
+  return planar;
+}
+
+LaserScan MedianOfStillScans(const std::vector<const LaserScan*>& scans) {
+  if (scans.empty()) return LaserScan{};
+  LaserScan merged = *scans.front();
+  for (std::size_t beam = 0; beam < merged.beam_count(); ++beam) {
+    std::vector<float> returns;
+    std::size_t counted = 0;
+    for (const LaserScan* scan : scans) {
+      if (scan->beam_count() != merged.beam_count()) continue;
+      ++counted;
+      if (scan->HasReturn(beam)) returns.push_back(scan->range_meters[beam]);
+    }
+    if (returns.size() * 2 <= counted) continue;
+    std::nth_element(returns.begin(), returns.begin() + static_cast<std::ptrdiff_t>(returns.size() / 2), returns.end());
+    merged.range_meters[beam] = returns[returns.size() / 2];
+  }
+  return merged;
+}
+
 StatusOr<std::vector<Eigen::Vector2d>> FindBoardInScan(const PlanarScan& scan, const BoardPose& pose,
                                                        const BoardSpec& board, const BoardSegmentOptions& options) {
   if (!(std::abs(scan.angle_step_radians) > 1e-6) || scan.ranges_meters.size() < 10) return Status::Error("the scan has too few beams");
@@ -380,6 +408,18 @@ StatusOr<LaserCameraResult> SolveLaserCamera(const std::vector<LaserCameraView>&
   }
 
   // Step 3, joint: the extrinsics and every board pose against corners and laser points.
+  double corner_sigma = options.corner_sigma_pixels, laser_sigma = options.laser_sigma_meters;
+  if (!(corner_sigma > 0.0)) {
+    std::vector<double> rms;
+    for (const LaserCameraView& v : views) rms.push_back(v.pose.reprojection_rms_pixels);
+    std::nth_element(rms.begin(), rms.begin() + static_cast<std::ptrdiff_t>(rms.size() / 2), rms.end());
+    corner_sigma = std::max(0.05, rms[rms.size() / 2]);
+  }
+  if (!(laser_sigma > 0.0)) {
+    Eigen::VectorXd r;
+    plane_residuals(x, &r);
+    laser_sigma = std::max(0.002, std::sqrt(r.squaredNorm() / static_cast<double>(std::max<std::size_t>(1, total_points))));
+  }
   std::vector<BoardPose> poses;
   for (const LaserCameraView& v : views) poses.push_back(v.pose);
   const cv::Mat k_matrix = CameraMatrix(intrinsics), distortion = Distortion(intrinsics);
@@ -414,12 +454,12 @@ StatusOr<LaserCameraResult> SolveLaserCamera(const std::vector<LaserCameraView>&
         const std::vector<cv::Point2f>& seen = views[static_cast<std::size_t>(v)].corners;
         int at = view_first_row[static_cast<std::size_t>(v)];
         for (std::size_t i = 0; i < projected.size(); ++i) {
-          (*r)(at++) = (projected[i].x - seen[i].x) / options.corner_sigma_pixels;
-          (*r)(at++) = (projected[i].y - seen[i].y) / options.corner_sigma_pixels;
+          (*r)(at++) = (projected[i].x - seen[i].x) / corner_sigma;
+          (*r)(at++) = (projected[i].y - seen[i].y) / corner_sigma;
         }
         const BoardPlane plane = PlaneFrom(pose.head<3>(), pose.tail<3>());
         for (const auto& lp : views[static_cast<std::size_t>(v)].laser_points) {
-          const double e = (plane.normal.dot(rr * Eigen::Vector3d(lp.x(), lp.y(), 0) + t) - plane.distance_meters) / options.laser_sigma_meters;
+          const double e = (plane.normal.dot(rr * Eigen::Vector3d(lp.x(), lp.y(), 0) + t) - plane.distance_meters) / laser_sigma;
           (*r)(at) = std::sqrt(joint_weights[static_cast<std::size_t>(at)]) * e;
           ++at;
         }
@@ -448,7 +488,7 @@ StatusOr<LaserCameraResult> SolveLaserCamera(const std::vector<LaserCameraView>&
       Eigen::VectorXd laser_r(static_cast<int>(laser_rows.size()));
       for (std::size_t i = 0; i < laser_rows.size(); ++i) laser_r(static_cast<int>(i)) = r(laser_rows[i]);
       std::vector<double> w(laser_rows.size(), 1.0);
-      RobustWeights(laser_r, options.huber_meters / options.laser_sigma_meters, &w);
+      RobustWeights(laser_r, options.huber_meters / laser_sigma, &w);
       for (std::size_t i = 0; i < laser_rows.size(); ++i) joint_weights[static_cast<std::size_t>(laser_rows[i])] = w[i];
     }
     x = joint.head<6>();

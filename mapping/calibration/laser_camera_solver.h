@@ -20,6 +20,7 @@
 #include "mapping/calibration/camera_model.h"
 #include "mapping/calibration/checkerboard.h"
 #include "mapping/common/status.h"
+#include "mapping/sensor/laser_scan.h"
 
 namespace richmap::calibration {
 
@@ -48,7 +49,13 @@ struct PlanarScan {
   std::vector<double> ranges_meters;
   double min_range_meters = 0.05, max_range_meters = 30.0;
   std::vector<Eigen::Vector2d> Points(std::vector<int>* beam_of_point = nullptr) const;
+  static PlanarScan From(const LaserScan& scan);  // a beam without a return becomes -1
 };
+
+// Scans of a board held still, merged beam by beam: the median of each beam's returns, so
+// the laser's noise mostly averages out. A beam with returns in at most half the scans keeps
+// the first scan's reading. Scans of another beam count are ignored.
+LaserScan MedianOfStillScans(const std::vector<const LaserScan*>& scans);
 
 struct BoardSegmentOptions {
   // The cut of the laser plane through the board is between these lengths (a board of W x H
@@ -84,7 +91,10 @@ struct LaserCameraView {
 struct LaserCameraOptions {
   bool joint_refinement = true;
   double huber_meters = 0.02;
-  double corner_sigma_pixels = 0.5, laser_sigma_meters = 0.01;  // weights of the joint step
+  // Weights of the joint step: each residual over its sensor's noise. 0 = measured — the
+  // corners' from the views' own PnP fits, the laser's from the point-to-plane step — so a
+  // set with sharp corners does not let the laser drag the board planes about, nor the reverse.
+  double corner_sigma_pixels = 0.0, laser_sigma_meters = 0.0;
   int min_views = 5;
 };
 

@@ -1,10 +1,14 @@
 // What a calibration error costs: the simulated warehouse's laser beams fused with its thermal
-// frames through the true laser->camera extrinsics and through ones off by 1 degree of yaw,
-// each beam's temperature scored against the wall it really hit.
+// frames through the true laser->camera extrinsics and through others — off by 1 degree of
+// yaw, or estimated by `calibrate`'s algorithms on the simulator's calibration scene — each
+// beam's temperature scored against the wall it really hit.
 
 #include <catch2/catch.hpp>
 
+#include "drivers/simulator/calibration_scene.h"
 #include "drivers/simulator/simulator.h"
+#include "mapping/calibration/intrinsics_solver.h"
+#include "mapping/calibration/laser_camera_solver.h"
 #include "mapping/fusion/thermal_fusion.h"
 #include "tests/support/wall_truth.h"
 
@@ -73,6 +77,105 @@ TEST_CASE("A 1 degree yaw error in the thermal calibration shows as temperature 
   WARN("thermal calibration yaw error: exact " << exact_errors.mean() << " C mean (" << exact_errors.off_by_10 << " of "
                                                << exact_errors.beams << " beams > 10 C off), 1 degree "
                                                << off_errors.mean() << " C mean (" << off_errors.off_by_10 << " > 10 C off)");
+}
+
+// The thermal camera calibrated as `richmap calibrate` does it, on the calibration scene:
+// intrinsics from the heated board's corners, then Zhang & Pless with those intrinsics.
+CameraCalibration CalibrateOnScene(const sim::SimulatorOptions& options, int poses, std::uint64_t seed, std::string* figures) {
+  sim::CalibrationSceneOptions scene_options;
+  scene_options.poses = poses;
+  sim::CalibrationScene scene(options, scene_options, seed);
+  calibration::BoardSpec board;
+  board.inner_columns = 9;
+  board.inner_rows = 6;
+  board.square_meters = 0.10;
+  calibration::PrepareOptions prepare;
+  prepare.thermal = true;
+  std::vector<calibration::BoardView> views;
+  std::vector<LaserScan> merged;
+  for (int i = 0; i < scene.pose_count(); ++i) {
+    std::vector<LaserScan> scans;
+    std::optional<ThermalFrame> frame;
+    for (SensorMessage& m : scene.Readings(i)) {
+      if (auto* scan = std::get_if<LaserScan>(&m)) scans.push_back(*scan);
+      if (auto* thermal = std::get_if<ThermalFrame>(&m)) frame = *thermal;
+    }
+    REQUIRE(frame);
+    const cv::Mat celsius(frame->height, frame->width, CV_32FC1, frame->temperature_celsius.data());
+    const calibration::BoardDetection found = calibration::DetectBoard(celsius, board, prepare);
+    if (!found.found) continue;
+    views.push_back({"pose" + std::to_string(i), found.corners});
+    std::vector<const LaserScan*> still;
+    for (const LaserScan& s : scans) still.push_back(&s);
+    merged.push_back(calibration::MedianOfStillScans(still));
+  }
+  StatusOr<calibration::IntrinsicsResult> intrinsics =
+      calibration::CalibrateIntrinsics(views, {options.thermal.intrinsics.width, options.thermal.intrinsics.height}, board, {});
+  REQUIRE(intrinsics.ok());
+  std::vector<calibration::LaserCameraView> pairs;
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    StatusOr<calibration::BoardPose> pose = calibration::BoardPoseFromCorners(views[v].corners, board, intrinsics->intrinsics);
+    REQUIRE(pose.ok());
+    StatusOr<std::vector<Eigen::Vector2d>> cut = calibration::FindBoardInScan(calibration::PlanarScan::From(merged[v]), *pose, board, {});
+    if (cut.ok()) pairs.push_back({views[v].name, views[v].corners, *pose, *cut});
+  }
+  StatusOr<calibration::LaserCameraResult> extrinsics = calibration::SolveLaserCamera(pairs, board, intrinsics->intrinsics, {});
+  REQUIRE(extrinsics.ok());
+  CameraCalibration estimated;
+  estimated.intrinsics = intrinsics->intrinsics;
+  estimated.camera_from_laser = extrinsics->camera_from_laser;
+  *figures = std::to_string(views.size()) + " views, fx " + std::to_string(estimated.intrinsics.fx) + ", laser-to-plane RMS " +
+             std::to_string(extrinsics->laser_plane_rms_meters) + " m";
+  return estimated;
+}
+
+TEST_CASE("A thermal calibration estimated on the calibration scene maps wall temperatures within 0.2 C of the true one",
+          "[mapping][fusion][calibration][integration]") {
+  sim::SimulatorOptions options;
+  options.camera.enabled = false;
+  const CameraCalibration truth = *sim::TrueCalibration(options).thermal;
+  std::string figures;
+  const CameraCalibration estimated = CalibrateOnScene(options, 40, 2, &figures);
+  INFO(figures);
+  const double rotation_error = RadiansToDegrees(Eigen::AngleAxisd(truth.camera_from_laser.linear().transpose() *
+                                                                   estimated.camera_from_laser.linear()).angle());
+  const double translation_error = (truth.camera_from_laser.translation() - estimated.camera_from_laser.translation()).norm();
+  CHECK(std::abs(estimated.intrinsics.fx - truth.intrinsics.fx) / truth.intrinsics.fx < 0.005);
+  CHECK(rotation_error < 0.2);
+  CHECK(translation_error < 0.005);
+
+  sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), options, 7);
+  const BeamProjector exact(CameraModel(truth.intrinsics), truth.camera_from_laser, {});
+  const BeamProjector mine(CameraModel(estimated.intrinsics), estimated.camera_from_laser, {});
+  ThermalFrameBuffer frames;
+  BeamErrors exact_errors, estimated_errors;
+  // The same stretch as above: the hall's east wall at 90 C beside 20 C walls and doors.
+  while (simulator.now_seconds() < 75.0) {
+    for (const SensorMessage& m : simulator.Step()) {
+      if (const auto* f = std::get_if<ThermalFrame>(&m)) {
+        frames.Add(std::make_shared<const ThermalFrame>(*f));
+        continue;
+      }
+      const auto* scan = std::get_if<LaserScan>(&m);
+      if (scan == nullptr || scan->stamp_seconds < 40.0) continue;
+      const auto frame = frames.Nearest(scan->stamp_seconds);
+      if (!frame) continue;
+      const Rigid2 map_from_robot = simulator.true_pose();
+      for (auto [projector, errors] : {std::pair{&exact, &exact_errors}, std::pair{&mine, &estimated_errors}}) {
+        for (const ThermalObservation& o : FuseThermal(*scan, *frame, *projector)) {
+          const auto wall = testing::NearestWall(simulator.world(), simulator.scene(), map_from_robot * o.point_in_robot.cast<double>(), 0.05);
+          if (!wall) continue;
+          errors->sum += std::abs(o.celsius - wall->celsius);
+          ++errors->beams;
+        }
+      }
+    }
+  }
+  REQUIRE(exact_errors.beams > 10000);
+  CHECK(estimated_errors.mean() - exact_errors.mean() <= 0.2);
+  WARN("calibration scene (" << figures << "): rotation off " << rotation_error << " deg, translation off " << 1000 * translation_error
+                             << " mm; wall-temperature MAE " << estimated_errors.mean() << " C estimated vs " << exact_errors.mean()
+                             << " C true (" << estimated_errors.beams << " beams)");
 }
 
 }  // namespace
