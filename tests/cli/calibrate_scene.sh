@@ -53,7 +53,9 @@ expect() {  # expect PATTERN COMMAND...
 expect "no 10x7 board found" "$richmap" calibrate intrinsics --log scene.log --board 10x7 --square-meters 0.1 --camera thermal --out bad.yaml
 expect "no 9x6 board found" "$richmap" calibrate intrinsics --log w.log --board 9x6 --square-meters 0.1 --camera visible --out bad.yaml
 expect "inner corners" "$richmap" calibrate intrinsics --log scene.log --board 9by6 --square-meters 0.1 --camera thermal --out bad.yaml
-expect "no thermal section" "$richmap" calibrate extrinsics --log scene.log --board 9x6 --square-meters 0.1 --camera thermal --intrinsics bad-missing.yaml --out bad.yaml
+expect "cannot open" "$richmap" calibrate extrinsics --log scene.log --board 9x6 --square-meters 0.1 --camera thermal --intrinsics not-there.yaml --out bad.yaml
+{ printf '%%YAML:1.0\n---\n'; sed -n '/^visible:/,$p' true.yaml; } >visible-only.yaml
+expect "no thermal section" "$richmap" calibrate extrinsics --log scene.log --board 9x6 --square-meters 0.1 --camera thermal --intrinsics visible-only.yaml --out bad.yaml
 sed 's/data: \[721[^,]*/data: [.nan/' true.yaml >nan.yaml
 expect "not finite" "$richmap" calibrate extrinsics --log scene.log --board 9x6 --square-meters 0.1 --camera thermal --intrinsics nan.yaml --out bad.yaml
 expect "fits the board\|at least 3" "$richmap" calibrate extrinsics --log w.log --board 9x6 --square-meters 0.1 --camera visible --intrinsics true.yaml --out bad.yaml
