@@ -15,6 +15,7 @@
 #include "cli/fusion_flags.h"
 #include "cli/file_text.h"
 #include "cli/map_output.h"
+#include "mapping/grid/hot_zones.h"
 #include "cli/peak_memory.h"
 #include "drivers/replay/carmen_reader.h"
 #include "mapping/fusion/rich_mapper.h"
@@ -157,8 +158,13 @@ int RunMap(const std::vector<std::string>& args) {
                static_cast<unsigned long long>(errors.scans), static_cast<unsigned long long>(errors.thermal_frames),
                static_cast<unsigned long long>(errors.camera_frames), mapper.instances().size(), removed_count,
                data_seconds, wall, data_seconds / std::max(wall, 1e-9), PeakMemoryMegabytes());
-  std::fprintf(stderr, "map: wrote %s.{pgm,yaml,png,temperature.png,temperature.pfm,objects.png,objects.pfm,object_class.png,instances.json}\n",
+  std::fprintf(stderr, "map: wrote %s.{pgm,yaml,png,temperature.png,temperature.pfm,objects.png,objects.pfm,object_class.png,instances.json,hot_zones.json}\n",
                prefix.c_str());
+  for (const HotZone& z : FindHotZones(mapper.temperature(), kHotZoneCelsius)) {
+    std::fprintf(stderr, "map: hot zone at (%.1f, %.1f) m, %.1f x %.1f m: %.0f C mean, %.0f C peak (%d cells)\n", z.centroid_meters.x(),
+                 z.centroid_meters.y(), z.max_meters.x() - z.min_meters.x(), z.max_meters.y() - z.min_meters.y(), z.mean_celsius,
+                 z.peak_celsius, z.cells);
+  }
   return 0;
 }
 

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mapping/grid/hot_zones.h"
 #include "server/export/map_image.h"
 #include "server/export/rich_layers_export.h"
 #include "server/http/api.h"
@@ -24,6 +25,19 @@ Status WriteRichMapFiles(const RichMapper& mapper, const std::string& prefix, co
   out << instances.dump(2) << "\n";
   out.flush();
   if (!out) return Status::Error("cannot write " + prefix + ".instances.json");
+
+  // Hot zones at the console's default alert threshold, each with its mean and peak.
+  nlohmann::json zones = nlohmann::json::array();
+  for (const HotZone& z : FindHotZones(mapper.temperature(), kHotZoneCelsius)) {
+    zones.push_back({{"cells", z.cells}, {"mean_celsius", z.mean_celsius}, {"peak_celsius", z.peak_celsius},
+                     {"centroid", {z.centroid_meters.x(), z.centroid_meters.y()}},
+                     {"min", {z.min_meters.x(), z.min_meters.y()}}, {"max", {z.max_meters.x(), z.max_meters.y()}}});
+  }
+  std::ofstream hot(prefix + ".hot_zones.json");
+  hot << nlohmann::json({{"frame", "map"}, {"units", "meters, celsius"}, {"threshold_celsius", kHotZoneCelsius}, {"zones", zones}}).dump(2)
+      << "\n";
+  hot.flush();
+  if (!hot) return Status::Error("cannot write " + prefix + ".hot_zones.json");
   return Status::Ok();
 }
 

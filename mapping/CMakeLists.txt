@@ -17,6 +17,7 @@ add_library(richmap_mapping STATIC
   evaluation/trajectory_metrics.cpp
   grid/occupancy_grid.cpp
   grid/rich_layers.cpp
+  grid/hot_zones.cpp
   fusion/beam_projector.cpp
   detection/object_detector.cpp
   detection/lbp_cascade.cpp

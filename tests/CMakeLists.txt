@@ -41,6 +41,7 @@ richmap_test(slam_simulation_tests
           mapping/fusion/object_map_simulation_test.cpp
           mapping/fusion/experiments_simulation_test.cpp
           mapping/fusion/calibration_error_simulation_test.cpp
+          mapping/fusion/hot_object_simulation_test.cpp
           mapping/fusion/layer_checkpoint_simulation_test.cpp
           mapping/fusion/object_removal_simulation_test.cpp
   LIBS richmap_mapping richmap_simulator)

@@ -23,7 +23,10 @@ struct ThermalObservation {
 using ThermalObservations = std::vector<ThermalObservation>;
 
 // Beams that the thermal camera sees (visible, inside the image) with their median-sampled
-// temperature; beams without one are left out.
+// temperature; beams without one are left out. So are beams at a silhouette — next to a jump
+// in range, or to a beam with no echo: their pixels mix the near surface with what lies
+// behind it (a 120 C boiler's edge beams read the 20 C wall behind and pulled its cells down
+// by 9 C), and a calibration error of a pixel moves them across the edge.
 ThermalObservations FuseThermal(const LaserScan& scan, const ThermalFrame& frame, const BeamProjector& projector);
 
 using ThermalFrameBuffer = NearestInTime<ThermalFrame>;
