@@ -101,7 +101,13 @@ StatusOr<PreparedImage> PrepareForCorners(const cv::Mat& image, const PrepareOpt
   }
   PreparedImage prepared;
   if (options.thermal) cv::medianBlur(eight, eight, 3);  // sensor noise makes false sectors
-  const int factor = std::max(1, static_cast<int>(std::ceil(static_cast<double>(options.min_width_pixels) / eight.cols)));
+  int factor = 1;
+  if (options.min_width_pixels < 0 && options.thermal) {
+    factor = eight.cols <= 1280 ? 2 : 1;
+  } else {
+    const int min_width = options.min_width_pixels < 0 ? 640 : options.min_width_pixels;
+    factor = std::max(1, static_cast<int>(std::ceil(static_cast<double>(min_width) / eight.cols)));
+  }
   if (factor > 1 && factor <= 8) {
     cv::resize(eight, prepared.grey, cv::Size(), factor, factor, cv::INTER_CUBIC);
     prepared.scale = factor;

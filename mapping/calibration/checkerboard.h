@@ -33,7 +33,10 @@ StatusOr<BoardSpec> ParseBoardSize(const std::string& text, double square_meters
 struct PrepareOptions {
   bool thermal = false;
   double low_percentile = 1.0, high_percentile = 99.0;  // the stretch, for 16-bit or thermal images
-  int min_width_pixels = 640;  // smaller images are upscaled by an integer factor to at least this
+  // Smaller images are upscaled by an integer factor to at least this; 0: never. -1 (auto):
+  // thermal images twice (their blurred corners localise to half the RMS on four times the
+  // pixels: 0.56 -> 0.24 px on the vimslab set), others to 640.
+  int min_width_pixels = -1;
   // Flatten uneven heating first: each pixel against its neighbourhood's mean and spread (a
   // board warm at its centre and cool at its edges has squares of every absolute level).
   bool local_contrast = false;
