@@ -59,4 +59,6 @@ expect "no thermal section" "$richmap" calibrate extrinsics --log scene.log --bo
 sed 's/data: \[721[^,]*/data: [.nan/' true.yaml >nan.yaml
 expect "not finite" "$richmap" calibrate extrinsics --log scene.log --board 9x6 --square-meters 0.1 --camera thermal --intrinsics nan.yaml --out bad.yaml
 expect "fits the board\|at least 3" "$richmap" calibrate extrinsics --log w.log --board 9x6 --square-meters 0.1 --camera visible --intrinsics true.yaml --out bad.yaml
+mkdir -p mixed && cp "$(ls report-thermal/*.png | head -1)" mixed/a.png && cp "$(ls report-visible/*.png | head -1)" mixed/b.png
+expect "one size" "$richmap" calibrate intrinsics --images mixed --board 9x6 --square-meters 0.1 --camera visible --out bad.yaml
 echo "calibrate on the simulator's scene: all within the bar"
