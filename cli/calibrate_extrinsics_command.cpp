@@ -24,8 +24,7 @@ using nlohmann::json;
 
 // One scan per line: STAMP ANGLE_MIN ANGLE_INCREMENT ANGLE_MAX UNIT_CODE COUNT R1 R2 ... (radians,
 // metres; commas or spaces). Only the first `wanted` lines are read: scan i pairs with image i.
-StatusOr<std::vector<calibration::PlanarScan>> ReadScans(const std::string& path, std::size_t wanted, bool clockwise) {
-  // (clockwise: the caller flips the angles after reading.)
+StatusOr<std::vector<calibration::PlanarScan>> ReadScans(const std::string& path, std::size_t wanted) {
   StatusOr<std::string> text = ReadTextFile(path);
   if (!text.ok()) return text.status();
   std::vector<calibration::PlanarScan> scans;
@@ -52,8 +51,8 @@ StatusOr<std::vector<calibration::PlanarScan>> ReadScans(const std::string& path
       return Status::Error(where + "the angles (" + std::to_string(first) + ", step " + std::to_string(step) + ") are not a scan's");
     }
     calibration::PlanarScan scan;
-    scan.first_angle_radians = clockwise ? -first : first;
-    scan.angle_step_radians = clockwise ? -step : step;
+    scan.first_angle_radians = first;
+    scan.angle_step_radians = step;
     scan.ranges_meters.assign(values.begin() + 6, values.end());
     scans.push_back(std::move(scan));
   }
@@ -204,7 +203,7 @@ int RunCalibrateExtrinsics(const std::vector<std::string>& args) {
     if (!any) return fail(flags.GetString("log") + ": no laser scan within 50 ms of any " + camera + " frame");
   } else {
     if (flags.GetString("scans").empty()) return fail("--images needs --scans (or give a --log with both)");
-    StatusOr<std::vector<calibration::PlanarScan>> read = ReadScans(flags.GetString("scans"), input->images.size(), false);
+    StatusOr<std::vector<calibration::PlanarScan>> read = ReadScans(flags.GetString("scans"), input->images.size());
     if (!read.ok()) return fail(read.status().message());
     for (calibration::PlanarScan& scan : *read) scans.emplace_back(std::move(scan));
   }
@@ -215,7 +214,7 @@ int RunCalibrateExtrinsics(const std::vector<std::string>& args) {
       scan->angle_step_radians = -scan->angle_step_radians;
     }
   }
-  std::optional<Attempt> best(Solve(*input, scans, *board, intrinsics, segment, options, camera == "thermal"));
+  const std::optional<Attempt> best(Solve(*input, scans, *board, intrinsics, segment, options, camera == "thermal"));
   if (!best->result.ok()) {
     return fail(best->result.status().message() + " (views with the board in image and scan: " + std::to_string(best->views.size()) +
                 "; skipped: " + best->skipped.dump() + ")");

@@ -162,7 +162,6 @@ std::vector<LaserCameraView> SyntheticViews(const Rig& rig, const BoardSpec& boa
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   std::vector<LaserCameraView> views;
-  const Eigen::Isometry3d laser_from_camera = rig.camera_from_laser.inverse();
   const CameraModel model(rig.intrinsics);
   const double sq = board.square_meters;
   for (std::size_t v = 0; v < poses.size(); ++v) {
@@ -187,7 +186,6 @@ std::vector<LaserCameraView> SyntheticViews(const Rig& rig, const BoardSpec& boa
       const double r = s + range_noise * unit(rng);
       view.laser_points.emplace_back(r * std::cos(a), r * std::sin(a));
     }
-    (void)laser_from_camera;
     views.push_back(std::move(view));
   }
   return views;
