@@ -22,22 +22,15 @@ struct BeamErrors {
   double mean() const { return beams > 0 ? sum / beams : 0.0; }
 };
 
-TEST_CASE("A 1 degree yaw error in the thermal calibration shows as temperature error at hot edges",
-          "[mapping][fusion][integration]") {
-  sim::SimulatorOptions options;
-  options.camera.enabled = false;
+// The warehouse from 40 to 75 s — the hall's east wall heats to 90 C beside 20 C walls and
+// doors, edges where a pixel or two of misregistration lands a beam on the other surface —
+// each beam fused through each calibration and scored against the wall it really hit.
+std::vector<BeamErrors> ScoreOnHotWarehouse(const sim::SimulatorOptions& options, const std::vector<CameraCalibration>& calibrations) {
   sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), options, 7);
-  const CameraCalibration truth = *sim::TrueCalibration(options).thermal;
-  CameraCalibration yawed = truth;
-  // Yaw: about the camera's vertical axis, which is the optical frame's y (down).
-  yawed.camera_from_laser.prerotate(Eigen::AngleAxisd(DegreesToRadians(1.0), Eigen::Vector3d::UnitY()));
-  REQUIRE(yawed.Validate().ok());
-  const BeamProjector exact(CameraModel(truth.intrinsics), truth.camera_from_laser, {});
-  const BeamProjector off(CameraModel(yawed.intrinsics), yawed.camera_from_laser, {});
+  std::vector<BeamProjector> projectors;
+  for (const CameraCalibration& c : calibrations) projectors.emplace_back(CameraModel(c.intrinsics), c.camera_from_laser, BeamProjectorOptions{});
+  std::vector<BeamErrors> errors(calibrations.size());
   ThermalFrameBuffer frames;
-  BeamErrors exact_errors, off_errors;
-  // 40-75 s: the hall's east wall heats to 90 C beside 20 C walls and doors — edges where a
-  // pixel or two of misregistration lands a beam on the other surface.
   while (simulator.now_seconds() < 75.0) {
     for (const SensorMessage& m : simulator.Step()) {
       if (const auto* f = std::get_if<ThermalFrame>(&m)) {
@@ -49,21 +42,33 @@ TEST_CASE("A 1 degree yaw error in the thermal calibration shows as temperature 
       const auto frame = frames.Nearest(scan->stamp_seconds);
       if (!frame) continue;
       const Rigid2 map_from_robot = simulator.true_pose();
-      auto score = [&](const BeamProjector& projector, BeamErrors* errors) {
-        for (const ThermalObservation& o : FuseThermal(*scan, *frame, projector)) {
-          const auto wall = testing::NearestWall(simulator.world(), simulator.scene(),
-                                                 map_from_robot * o.point_in_robot.cast<double>(), 0.05);
+      for (std::size_t i = 0; i < projectors.size(); ++i) {
+        for (const ThermalObservation& o : FuseThermal(*scan, *frame, projectors[i])) {
+          const auto wall = testing::NearestWall(simulator.world(), simulator.scene(), map_from_robot * o.point_in_robot.cast<double>(), 0.05);
           if (!wall) continue;  // a beam on an object
           const double e = std::abs(o.celsius - wall->celsius);
-          errors->sum += e;
-          ++errors->beams;
-          errors->off_by_10 += e > 10.0;
+          errors[i].sum += e;
+          ++errors[i].beams;
+          errors[i].off_by_10 += e > 10.0;
         }
-      };
-      score(exact, &exact_errors);
-      score(off, &off_errors);
+      }
     }
   }
+  return errors;
+}
+
+TEST_CASE("A 1 degree yaw error in the thermal calibration shows as temperature error at hot edges",
+          "[mapping][fusion][integration]") {
+  sim::SimulatorOptions options;
+  options.camera.enabled = false;
+  const CameraCalibration truth = *sim::TrueCalibration(options).thermal;
+  CameraCalibration yawed = truth;
+  // Yaw: about the camera's vertical axis, which is the optical frame's y (down).
+  yawed.camera_from_laser.prerotate(Eigen::AngleAxisd(DegreesToRadians(1.0), Eigen::Vector3d::UnitY()));
+  REQUIRE(yawed.Validate().ok());
+  const std::vector<BeamErrors> scored = ScoreOnHotWarehouse(options, {truth, yawed});
+  const BeamErrors& exact_errors = scored[0];
+  const BeamErrors& off_errors = scored[1];
   INFO("exact calibration: " << exact_errors.beams << " beams, mean error " << exact_errors.mean() << " C, "
                              << exact_errors.off_by_10 << " off by > 10 C");
   INFO("1 degree of yaw: " << off_errors.beams << " beams, mean error " << off_errors.mean() << " C, "
@@ -144,33 +149,9 @@ TEST_CASE("A thermal calibration estimated on the calibration scene maps wall te
   CHECK(rotation_error < 0.2);
   CHECK(translation_error < 0.005);
 
-  sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), options, 7);
-  const BeamProjector exact(CameraModel(truth.intrinsics), truth.camera_from_laser, {});
-  const BeamProjector mine(CameraModel(estimated.intrinsics), estimated.camera_from_laser, {});
-  ThermalFrameBuffer frames;
-  BeamErrors exact_errors, estimated_errors;
-  // The same stretch as above: the hall's east wall at 90 C beside 20 C walls and doors.
-  while (simulator.now_seconds() < 75.0) {
-    for (const SensorMessage& m : simulator.Step()) {
-      if (const auto* f = std::get_if<ThermalFrame>(&m)) {
-        frames.Add(std::make_shared<const ThermalFrame>(*f));
-        continue;
-      }
-      const auto* scan = std::get_if<LaserScan>(&m);
-      if (scan == nullptr || scan->stamp_seconds < 40.0) continue;
-      const auto frame = frames.Nearest(scan->stamp_seconds);
-      if (!frame) continue;
-      const Rigid2 map_from_robot = simulator.true_pose();
-      for (auto [projector, errors] : {std::pair{&exact, &exact_errors}, std::pair{&mine, &estimated_errors}}) {
-        for (const ThermalObservation& o : FuseThermal(*scan, *frame, *projector)) {
-          const auto wall = testing::NearestWall(simulator.world(), simulator.scene(), map_from_robot * o.point_in_robot.cast<double>(), 0.05);
-          if (!wall) continue;
-          errors->sum += std::abs(o.celsius - wall->celsius);
-          ++errors->beams;
-        }
-      }
-    }
-  }
+  const std::vector<BeamErrors> scored = ScoreOnHotWarehouse(options, {truth, estimated});
+  const BeamErrors& exact_errors = scored[0];
+  const BeamErrors& estimated_errors = scored[1];
   REQUIRE(exact_errors.beams > 10000);
   CHECK(estimated_errors.mean() - exact_errors.mean() <= 0.2);
   WARN("calibration scene (" << figures << "): rotation off " << rotation_error << " deg, translation off " << 1000 * translation_error
