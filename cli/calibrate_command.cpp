@@ -213,10 +213,15 @@ void WriteIntrinsicsReport(const std::string& dir, const CalibrationImages& inpu
       caption += ": board not found";
     } else {
       const calibration::ViewFit& fit = result.views[v];
-      cv::drawChessboardCorners(canvas, cv::Size(board.inner_columns, board.inner_rows), views[v].corners, true);
+      if (views[v].board_points.empty()) {
+        cv::drawChessboardCorners(canvas, cv::Size(board.inner_columns, board.inner_rows), views[v].corners, true);
+      } else {
+        for (const cv::Point2f& c : views[v].corners) cv::drawMarker(canvas, c, cv::Scalar(0, 200, 255), cv::MARKER_CROSS, 7, 1, cv::LINE_AA);
+        caption += " (partial board, " + std::to_string(views[v].corners.size()) + " corners)";
+      }
       if (fit.used) {
         std::vector<cv::Point2f> projected;
-        cv::projectPoints(board.CornerPoints(), fit.rotation, fit.translation, camera, distortion, projected);
+        cv::projectPoints(views[v].PointsOn(board), fit.rotation, fit.translation, camera, distortion, projected);
         for (std::size_t i = 0; i < projected.size(); ++i) {
           const cv::Point2f& seen = views[v].corners[i];
           cv::line(canvas, seen, seen + 10.0f * (projected[i] - seen), cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
@@ -245,6 +250,8 @@ int RunIntrinsics(const std::vector<std::string>& args) {
   flags.String("model", "brown5", "distortion: brown5 (k1 k2 p1 p2 k3) or brown4 (k3 = 0)");
   flags.Bool("thermal-images", "prepare the images as thermal ones (stretch, denoise, upscale) even if 8-bit; --camera thermal implies it");
   flags.String("report", "", "a folder for the drawn views (corners, residuals) and the coverage picture");
+  flags.Bool("whole-boards-only", "refuse views where only part of the board is found (by default a view with a third of its corners or more "
+             "is used: a coded board's marker, a corner outside the image)");
   if (std::optional<int> exit = flags.ParseForCommand(args)) return *exit;
   auto fail = [](const std::string& message) {
     std::cerr << "calibrate intrinsics: " << message << "\n";
@@ -266,16 +273,21 @@ int RunIntrinsics(const std::vector<std::string>& args) {
   std::vector<BoardView> views;
   std::vector<std::size_t> view_of_image;
   json not_found = json::array();
+  json partial = json::array();
   const cv::Size size = input->images.front().size();
+  const calibration::PartialBoards partial_boards =
+      flags.GetBool("whole-boards-only") ? calibration::PartialBoards::kRefuse : calibration::PartialBoards::kAccept;
   for (std::size_t i = 0; i < input->images.size(); ++i) {
-    const calibration::BoardDetection found = calibration::DetectBoard(input->images[i], *board, prepare);
+    const calibration::BoardDetection found = calibration::DetectBoard(input->images[i], *board, prepare, partial_boards);
     if (!found.found) {
       not_found.push_back({{"image", input->names[i]}, {"why", found.why_not}});
       view_of_image.push_back(static_cast<std::size_t>(-1));
       continue;
     }
     view_of_image.push_back(views.size());
-    views.push_back({std::filesystem::path(input->names[i]).filename().string(), found.corners});
+    views.push_back({std::filesystem::path(input->names[i]).filename().string(), found.corners,
+                     found.partial ? found.board_points : std::vector<cv::Point3f>{}});
+    if (found.partial) partial.push_back({{"image", input->names[i]}, {"corners", found.corners.size()}});
   }
   if (views.empty()) {
     if (!flags.GetString("report").empty()) {
@@ -324,6 +336,7 @@ int RunIntrinsics(const std::vector<std::string>& args) {
   out["standard_deviations"] = deviations;
   out["images"] = input->images.size();
   out["views_found"] = views.size();
+  out["views_partial"] = partial;
   out["views_used"] = result->views_used();
   out["views_dropped"] = dropped;
   out["board_not_found"] = not_found;

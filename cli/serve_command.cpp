@@ -24,6 +24,7 @@
 #include "drivers/thermal/gige_thermal_session.h"
 #include "drivers/hokuyo/hokuyo_session.h"
 #include "drivers/replay/log_recorder.h"
+#include "runtime/free_memory.h"
 #include "drivers/replay/replay_source.h"
 #include "drivers/simulator/simulator_source.h"
 #include "mapping/sensor/sensor_health.h"
@@ -566,12 +567,14 @@ int RunServe(const std::vector<std::string>& args) {
   if (!http.tls_certificate_pem.empty()) std::cout << " and https://" << shown_host << ":" << server.port() << "/";
   std::cout << "  (Ctrl-C to stop)" << std::endl;
 
-  const int signal_number =
-      flags.GetBool("exit-when-done") ? WaitForStop(stop_signals, [&] {
-        const SourceStatus::State state = source->CurrentStatus().state;
-        return state == SourceStatus::State::kFinished || state == SourceStatus::State::kFailed;
-      })
-                                      : WaitForStop(stop_signals);
+  std::function<bool()> source_done;
+  if (flags.GetBool("exit-when-done")) {
+    source_done = [&] {
+      const SourceStatus::State state = source->CurrentStatus().state;
+      return state == SourceStatus::State::kFinished || state == SourceStatus::State::kFailed;
+    };
+  }
+  const int signal_number = WaitForStop(stop_signals, source_done, ReturnFreedMemory, 10.0);
   if (signal_number > 0) {
     std::cout << "richmap: stopping (signal " << signal_number << ")" << std::endl;
   } else {

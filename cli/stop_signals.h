@@ -6,6 +6,7 @@
 
 #include <signal.h>
 
+#include <algorithm>
 #include <functional>
 
 namespace richmap::cli {
@@ -19,17 +20,21 @@ inline sigset_t BlockStopSignals() {
   return signals;
 }
 
-// The signal that came, or 0 when `done` held first.
-inline int WaitForStop(const sigset_t& signals, const std::function<bool()>& done = nullptr) {
-  if (!done) {
+// The signal that came, or 0 when `done` held first. `housekeeping`, when given, runs on the
+// waiting thread every `housekeeping_seconds`, off every data path.
+inline int WaitForStop(const sigset_t& signals, const std::function<bool()>& done = nullptr,
+                       const std::function<void()>& housekeeping = nullptr, double housekeeping_seconds = 10.0) {
+  if (!done && !housekeeping) {
     int signal_number = 0;
     sigwait(&signals, &signal_number);
     return signal_number;
   }
   const timespec tick{0, 100 * 1000 * 1000};
-  while (!done()) {
+  const int ticks_per_housekeeping = std::max(1, static_cast<int>(housekeeping_seconds * 10.0));
+  for (int ticks = 1; !done || !done(); ++ticks) {
     const int signal_number = sigtimedwait(&signals, nullptr, &tick);
     if (signal_number > 0) return signal_number;
+    if (housekeeping && ticks % ticks_per_housekeeping == 0) housekeeping();
   }
   return 0;
 }

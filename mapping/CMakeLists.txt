@@ -12,6 +12,7 @@ add_library(richmap_mapping STATIC
   calibration/camera_model.cpp
   calibration/calibration_file.cpp
   calibration/checkerboard.cpp
+  calibration/corner_lattice.cpp
   calibration/intrinsics_solver.cpp
   calibration/laser_camera_solver.cpp
   evaluation/trajectory_metrics.cpp

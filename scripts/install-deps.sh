@@ -17,6 +17,8 @@ packages=(
   clang libclang-rt-14-dev  # the fuzz targets: libFuzzer, AddressSanitizer and UBSan runtimes (tests/fuzz)
   libaravis-dev libusb-1.0-0-dev  # GigE Vision thermal camera (drivers/thermal); aravis-0.8.pc needs libusb's .pc
   aravis-tools            # arv-fake-gv-camera-0.8: the fake GigE camera the thermal driver's test streams from
+  libcairo2-dev           # vector plans, PDF and SVG (server/plan)
+  poppler-utils           # pdftoppm / pdftotext: the plan tests measure the printed page
   curl python3            # the live-device CLI tests query /api/v1 and score trajectories (tests/cli/*.sh)
 )
 # The console's browser tests: Debian's Chromium driven by playwright-core from npm.

@@ -13,7 +13,9 @@ function(richmap_test name)
   add_executable(${name} ${T_SOURCES})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE richmap_catch_main ${T_LIBS})
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 300 ${T_PROPERTIES})
+  # --warn NoTests: a name that stops matching its test (CMake splits names at ";") fails
+  # instead of passing with nothing run.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 300 ${T_PROPERTIES})
 endfunction()
 
 richmap_test(mapping_tests

@@ -6,6 +6,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "mapping/calibration/corner_lattice.h"
+
 namespace richmap::calibration {
 
 Status BoardSpec::Validate() const {
@@ -120,9 +122,9 @@ StatusOr<PreparedImage> PrepareForCorners(const cv::Mat& image, const PrepareOpt
 namespace {
 
 // RMS distance of the corners from the best homography of the board's plane onto them.
-double HomographyRms(const std::vector<cv::Point2f>& corners, const BoardSpec& board) {
+double HomographyRms(const std::vector<cv::Point2f>& corners, const std::vector<cv::Point3f>& board_points) {
   std::vector<cv::Point2f> plane;
-  for (const cv::Point3f& p : board.CornerPoints()) plane.emplace_back(p.x, p.y);
+  for (const cv::Point3f& p : board_points) plane.emplace_back(p.x, p.y);
   const cv::Mat h = cv::findHomography(plane, corners, 0);
   if (h.empty()) return 1e9;
   std::vector<cv::Point2f> mapped;
@@ -135,9 +137,27 @@ double HomographyRms(const std::vector<cv::Point2f>& corners, const BoardSpec& b
   return std::sqrt(sum / static_cast<double>(corners.size()));
 }
 
+// A lattice with every corner of its extent, whose next row and column would still be inside
+// the image on every side: the whole board, smaller than the one declared (squares counted
+// for inner corners is the usual slip), not a part of the declared board.
+bool LooksWhole(const CornerLattice& lattice, cv::Size image_size) {
+  if (lattice.pixels.size() != static_cast<std::size_t>(lattice.columns) * lattice.rows) return false;
+  std::vector<cv::Point2f> plane;
+  for (const cv::Point2i& index : lattice.indices) plane.emplace_back(static_cast<float>(index.x), static_cast<float>(index.y));
+  const cv::Mat h = cv::findHomography(plane, lattice.pixels, 0);
+  if (h.empty()) return false;
+  const float mid_x = (lattice.columns - 1) / 2.0f, mid_y = (lattice.rows - 1) / 2.0f;
+  const std::vector<cv::Point2f> beyond = {{-1.0f, mid_y}, {static_cast<float>(lattice.columns), mid_y}, {mid_x, -1.0f}, {mid_x, static_cast<float>(lattice.rows)}};
+  std::vector<cv::Point2f> mapped;
+  cv::perspectiveTransform(beyond, mapped, h);
+  const cv::Rect2f inside(0.0f, 0.0f, static_cast<float>(image_size.width), static_cast<float>(image_size.height));
+  return std::all_of(mapped.begin(), mapped.end(), [&](const cv::Point2f& p) { return inside.contains(p); });
+}
+
 }  // namespace
 
-BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& board, const PrepareOptions& options) {
+BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& board, const PrepareOptions& options,
+                           PartialBoards partial) {
   BoardDetection out;
   if (Status s = board.Validate(); !s.ok()) {
     out.why_not = s.message();
@@ -182,8 +202,41 @@ BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& board, const P
       out.method = "classic";
     }
   }
-  if (!found || corners.size() != board.corner_count()) {
-    out.why_not = "no " + std::to_string(board.inner_columns) + "x" + std::to_string(board.inner_rows) + " grid of inner corners found";
+  std::vector<cv::Point3f> board_points = board.CornerPoints();
+  if (!found && partial == PartialBoards::kAccept) {
+    // The lattice search does not care which squares are the bright ones; it runs on the
+    // stretched image and on the flattened one, and takes the larger lattice. Its corners are
+    // placed on the image it was found on: a board too faint in the stretched one to be found
+    // there is too faint to place corners on (vimslab: 2.3 px RMS against 0.28).
+    const int at_least = std::max(12, static_cast<int>((board.corner_count() + 2) / 3));
+    CornerLattice best;
+    for (const auto& [candidate, name] : candidates) {
+      if (name.find("inverted") != std::string::npos) continue;
+      CornerLattice lattice = FindCornerLattice(candidate, board.inner_columns, board.inner_rows, at_least);
+      if (lattice.pixels.size() > best.pixels.size()) {
+        best = std::move(lattice);
+        out.method = "lattice" + name.substr(std::string("sector").size());
+      }
+    }
+    if (!best.pixels.empty() && LooksWhole(best, grey.size())) {
+      out.why_not = "a whole " + std::to_string(best.columns) + "x" + std::to_string(best.rows) +
+                    " grid of inner corners was found, with room around it for a larger board: is --board " +
+                    std::to_string(board.inner_columns) + "x" + std::to_string(board.inner_rows) + " right?";
+      return out;
+    }
+    if (!best.pixels.empty()) {
+      found = true;
+      out.partial = true;
+      corners = best.pixels;
+      board_points.clear();
+      for (const cv::Point2i& index : best.indices) {
+        board_points.emplace_back(static_cast<float>(index.x * board.square_meters), static_cast<float>(index.y * board.square_meters), 0.0f);
+      }
+    }
+  }
+  if (!found || corners.size() != board_points.size()) {
+    out.why_not = "no " + std::to_string(board.inner_columns) + "x" + std::to_string(board.inner_rows) + " grid of inner corners found" +
+                  (partial == PartialBoards::kAccept ? ", whole or in part" : "");
     return out;
   }
   for (cv::Point2f& p : corners) p = cv::Point2f(static_cast<float>((p.x + 0.5) / prepared->scale - 0.5), static_cast<float>((p.y + 0.5) / prepared->scale - 0.5));
@@ -191,7 +244,7 @@ BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& board, const P
   // under that; a mis-ordered or torn grid does not).
   const cv::Rect2f box = cv::boundingRect(corners);
   const double size = std::hypot(box.width, box.height);
-  out.homography_rms_pixels = HomographyRms(corners, board);
+  out.homography_rms_pixels = HomographyRms(corners, board_points);
   if (out.homography_rms_pixels > 0.015 * size + 0.5) {
     out.why_not = "the corners found do not lie on a plane's grid (homography residual " +
                   std::to_string(out.homography_rms_pixels).substr(0, 5) + " px)";
@@ -199,6 +252,7 @@ BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& board, const P
   }
   out.found = true;
   out.corners = std::move(corners);
+  out.board_points = std::move(board_points);
   return out;
 }
 

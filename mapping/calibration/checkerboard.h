@@ -6,7 +6,9 @@
 // runs first, on the image and on its inverse (a heated board's squares can be the warm or
 // the cold ones); the classic detector with sub-pixel refinement is the fallback. A found grid
 // is checked against the board's geometry (a homography from the board explains it) before
-// it is used.
+// it is used. Where the whole board is not to be found (a coded board's marker over its
+// centre, a corner outside the image), a partial board may be accepted for intrinsics: the
+// corners a lattice search finds (corner_lattice.h), each with its place on the board.
 
 #include <string>
 #include <vector>
@@ -52,12 +54,22 @@ StatusOr<PreparedImage> PrepareForCorners(const cv::Mat& image, const PrepareOpt
 
 struct BoardDetection {
   bool found = false;
-  std::vector<cv::Point2f> corners;  // original image pixels, in CornerPoints() order
+  std::vector<cv::Point2f> corners;  // original image pixels, in CornerPoints() order when whole
+  // Where each corner lies on the board's plane (z = 0), metres: CornerPoints() for a whole
+  // board; for a partial one relative to the first row and column found, which is all
+  // intrinsics need (each view has its own pose) but not where the board's edges are.
+  std::vector<cv::Point3f> board_points;
+  bool partial = false;
   std::string method;                // which detector found it ("sector", "sector, inverted", "classic")
   std::string why_not;               // when not found
   double homography_rms_pixels = 0.0;  // how far the corners are from a plane's homography
 };
 
-BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& board, const PrepareOptions& options);
+enum class PartialBoards { kRefuse, kAccept };
+
+// A partial board is tried only when the whole one is not found, and must hold at least a
+// third of the board's corners.
+BoardDetection DetectBoard(const cv::Mat& image, const BoardSpec& board, const PrepareOptions& options,
+                           PartialBoards partial = PartialBoards::kRefuse);
 
 }  // namespace richmap::calibration

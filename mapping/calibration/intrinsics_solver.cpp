@@ -44,15 +44,23 @@ Fit Calibrate(const std::vector<std::vector<cv::Point3f>>& object, const std::ve
 
 }  // namespace
 
+std::vector<cv::Point3f> BoardView::PointsOn(const BoardSpec& board) const {
+  return board_points.empty() ? board.CornerPoints() : board_points;
+}
+
 StatusOr<IntrinsicsResult> CalibrateIntrinsics(const std::vector<BoardView>& views, cv::Size image_size,
                                                const BoardSpec& board, const IntrinsicsOptions& options) {
   if (Status s = board.Validate(); !s.ok()) return s;
   if (image_size.width < 32 || image_size.height < 32) return Status::Error("the image size is not plausible");
   std::vector<std::size_t> usable;
   for (std::size_t i = 0; i < views.size(); ++i) {
-    if (views[i].corners.size() != board.corner_count()) {
+    if (views[i].board_points.empty() && views[i].corners.size() != board.corner_count()) {
       return Status::Error(views[i].name + ": " + std::to_string(views[i].corners.size()) + " corners, the board has " +
                            std::to_string(board.corner_count()));
+    }
+    if (!views[i].board_points.empty() && (views[i].corners.size() != views[i].board_points.size() || views[i].corners.size() < 8)) {
+      return Status::Error(views[i].name + ": " + std::to_string(views[i].corners.size()) + " corners for " +
+                           std::to_string(views[i].board_points.size()) + " board points (a partial board needs 8 or more)");
     }
     for (const cv::Point2f& p : views[i].corners) {
       if (!std::isfinite(p.x) || !std::isfinite(p.y) || p.x < -1 || p.y < -1 || p.x > image_size.width || p.y > image_size.height) {
@@ -73,9 +81,12 @@ StatusOr<IntrinsicsResult> CalibrateIntrinsics(const std::vector<BoardView>& vie
 
   Fit fit;
   for (int round = 0; round < 4; ++round) {
-    std::vector<std::vector<cv::Point3f>> object(usable.size(), board.CornerPoints());
+    std::vector<std::vector<cv::Point3f>> object;
     std::vector<std::vector<cv::Point2f>> image;
-    for (std::size_t i : usable) image.push_back(views[i].corners);
+    for (std::size_t i : usable) {
+      object.push_back(views[i].PointsOn(board));
+      image.push_back(views[i].corners);
+    }
     try {
       fit = Calibrate(object, image, image_size, options.model);
     } catch (const cv::Exception& e) {

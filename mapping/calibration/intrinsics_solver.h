@@ -28,7 +28,11 @@ struct IntrinsicsOptions {
 
 struct BoardView {
   std::string name;                  // the image's file name, for reports
-  std::vector<cv::Point2f> corners;  // CornerPoints() order
+  std::vector<cv::Point2f> corners;  // CornerPoints() order, or as board_points
+  // A partial board's corners on the board's plane (BoardDetection::board_points); empty: the
+  // whole board, CornerPoints().
+  std::vector<cv::Point3f> board_points;
+  std::vector<cv::Point3f> PointsOn(const BoardSpec& board) const;
 };
 
 struct ViewFit {

@@ -89,7 +89,7 @@ TEST_CASE("The map endpoints export the snapshot to scale, and refuse before the
 namespace richmap::server {
 namespace {
 
-TEST_CASE("With a commander token, exporting plans needs it; reading does not", "[server]") {
+TEST_CASE("With a commander token, exporting plans needs it, reading does not", "[server]") {
   testing::TempDir dir;
   auto snapshot = std::make_shared<MapSnapshot>();
   LaserScan scan;

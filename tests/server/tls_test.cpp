@@ -129,7 +129,7 @@ TEST_CASE("One port serves https and wss beside plain http", "[server][tls]") {
   CHECK_THAT(TlsExchange(server.port(), kGet), Catch::StartsWith("HTTP/1.1 200"));
 }
 
-TEST_CASE("Without a certificate a TLS client is dropped; a bad certificate fails at start", "[server][tls]") {
+TEST_CASE("Without a certificate a TLS client is dropped, a bad certificate fails at start", "[server][tls]") {
   HttpServerOptions options;
   options.address = "127.0.0.1";
   options.port = 0;
@@ -150,7 +150,7 @@ TEST_CASE("Without a certificate a TLS client is dropped; a bad certificate fail
   CHECK_FALSE(mismatched.Start().ok());
 }
 
-TEST_CASE("AccessPolicy: without a token all command; with one only its bearers do", "[server][tls]") {
+TEST_CASE("AccessPolicy: without a token all command, with one only its bearers do", "[server][tls]") {
   HttpRequest request;
   request.target = "/api/v1/map/occupancy.png";
   AccessPolicy open;

@@ -23,6 +23,10 @@ struct BoardLook {
   double blob = 0.0, blob_sigma_squares = 2.5;
   double noise = 0.0;  // Gaussian, same units
   bool sixteen_bit = false;
+  // A coded board's marker: the middle `marker_squares` x `marker_squares` squares blanked
+  // light, with a dark square and a light centre printed on them (the corners under it are
+  // gone, as under MRT's ArUco marker). The board needs an even number of squares each way.
+  int marker_squares = 0;
 };
 
 // `camera_from_board`: board frame (x along the columns, y along the rows, z into the board;
@@ -50,7 +54,12 @@ inline cv::Mat RenderBoard(const CameraIntrinsics& intrinsics, const Eigen::Isom
             const Eigen::Vector3d p = origin + s * direction;
             const double u = p.x() / sq + 1.0, v = p.y() / sq + 1.0;  // squares from the board's outer corner
             if (s > 0 && u >= 0 && v >= 0 && u < board.inner_columns + 1 && v < board.inner_rows + 1) {
-              const bool dark = (static_cast<int>(std::floor(u)) + static_cast<int>(std::floor(v))) % 2 == 0;
+              bool dark = (static_cast<int>(std::floor(u)) + static_cast<int>(std::floor(v))) % 2 == 0;
+              if (look.marker_squares > 0) {
+                const double mu = std::abs(u - 0.5 * (board.inner_columns + 1)), mv = std::abs(v - 0.5 * (board.inner_rows + 1));
+                const double half = 0.5 * look.marker_squares, ring = std::max(mu, mv);
+                if (mu < half && mv < half) dark = ring < half - 0.3 && ring > 0.4 * half;
+              }
               const double d2 = (std::pow(p.x() - cx, 2) + std::pow(p.y() - cy, 2)) / std::pow(look.blob_sigma_squares * sq, 2);
               value = (dark ? look.dark : look.light) + look.blob * std::exp(-0.5 * d2);
             }

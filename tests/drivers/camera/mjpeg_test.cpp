@@ -72,7 +72,7 @@ TEST_CASE("A truncated JPEG, a broken boundary and junk cost only their own fram
   for (const std::string& f : frames) CHECK(DecodeJpeg(reinterpret_cast<const std::uint8_t*>(f.data()), f.size()).ok());
 }
 
-TEST_CASE("A part that never ends is bounded; a part that is not a JPEG is dropped", "[drivers][camera]") {
+TEST_CASE("A part that never ends is bounded, a part that is not a JPEG is dropped", "[drivers][camera]") {
   MultipartJpegParser parser("frame");
   parser.Feed("--frame\r\nContent-Type: text/plain\r\n\r\nhello\r\n--frame\r\nContent-Type: image/jpeg\r\n\r\n");
   CHECK_FALSE(parser.Next());

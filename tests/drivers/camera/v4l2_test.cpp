@@ -212,7 +212,7 @@ TEST_CASE("Frames that are not whole JPEGs are refused with the reason", "[drive
   CHECK_FALSE(CompleteMjpegFrame(a.data(), 0).ok());
 }
 
-TEST_CASE("Damaged frames, half frames and sequence gaps are dropped and counted; good ones go on", "[drivers][camera]") {
+TEST_CASE("Damaged frames, half frames and sequence gaps are dropped and counted, good ones go on", "[drivers][camera]") {
   const std::vector<std::uint8_t> a = Jpeg(5), b = Jpeg(6), c = Jpeg(7);
   DeviceScript script;
   script.frames = {{a, 10}, {b, 11, true}, {std::vector<std::uint8_t>(a.begin(), a.begin() + 200), 12}, {c, 15}};

@@ -24,7 +24,7 @@ TEST_CASE("A device's 24-bit millisecond counter is unwrapped across its wrap, a
   CHECK(clock.Unwrap(CounterAt(2 * period + 3.0)) == Approx(2 * period + 3.0).margin(0.002));
 }
 
-TEST_CASE("The TM exchange with the fastest round trip gives the offset; scans with random latency do not move it", "[drivers][clock]") {
+TEST_CASE("The TM exchange with the fastest round trip gives the offset, scans with random latency do not move it", "[drivers][clock]") {
   std::mt19937 random(3);
   std::exponential_distribution<double> delay(1.0 / 0.004);  // 4 ms mean one way
   DeviceClock clock;

@@ -130,7 +130,7 @@ TEST_CASE("The Hokuyo driver handshakes, reads the device's geometry and streams
   CHECK(std::abs(scan.stamp_seconds - now) < 60.0);
 }
 
-TEST_CASE("Corrupt frames and garbage bytes are dropped and counted; no scan that does not check reaches the sink", "[drivers][hokuyo]") {
+TEST_CASE("Corrupt frames and garbage bytes are dropped and counted, no scan that does not check reaches the sink", "[drivers][hokuyo]") {
   EmulatorOptions options;
   options.faults.corrupt_fraction = 0.1;
   options.faults.garbage_fraction = 0.1;
@@ -168,7 +168,7 @@ TEST_CASE("A dropped connection is reconnected and scans flow again", "[drivers]
   CHECK(st.last_error.find("closed") != std::string::npos);
 }
 
-TEST_CASE("A stalled device is given up on and reconnected; scans resume once it answers", "[drivers][hokuyo]") {
+TEST_CASE("A stalled device is given up on and reconnected, scans resume once it answers", "[drivers][hokuyo]") {
   EmulatorOptions options;
   options.faults.stall_after_seconds = 0.3;
   options.faults.stall_seconds = 1.0;
@@ -196,7 +196,7 @@ TEST_CASE("The serial path: the driver reads the device over a pseudo-terminal a
   CHECK(rig.source->CurrentStatus().device.find("UTM-30LX") != std::string::npos);
 }
 
-TEST_CASE("scip2:// addresses name a TCP device or a serial port; anything else is refused naming it", "[drivers][hokuyo]") {
+TEST_CASE("scip2:// addresses name a TCP device or a serial port, anything else is refused naming it", "[drivers][hokuyo]") {
   StatusOr<HokuyoOptions> tcp = ParseScip2Uri("scip2://192.168.0.10:10941");
   REQUIRE(tcp.ok());
   CHECK(tcp->host == "192.168.0.10");

@@ -44,7 +44,7 @@ TEST_CASE("CarmenReader reads gzip-compressed logs", "[drivers][replay]") {
   CHECK(log->messages.size() == 4);
 }
 
-TEST_CASE("A malformed line is reported with file and line, and skipped; strict mode stops", "[drivers][replay]") {
+TEST_CASE("A malformed line is reported with file and line, and skipped, strict mode stops", "[drivers][replay]") {
   testing::TempDir dir;
   const std::string path = dir.Write("bad.log", kLog + "ODOM 1 2\nFLASER 4 1 2 3 0 0 0 0 0 0 1.5 host 1.5\nODOM 0 0 0 0 0 0 2 host 2\n");
   StatusOr<LogContents> log = ReadLog(path, {});

@@ -99,7 +99,7 @@ TEST_CASE("A wall point hit by the laser projects to the distorted visible-camer
   CHECK(a.worst_distance_error_meters < 0.05);
 }
 
-TEST_CASE("The thermal camera sees glass as a surface; the visible camera and the laser see through it",
+TEST_CASE("The thermal camera sees glass as a surface, the visible camera and the laser see through it",
           "[drivers][simulator]") {
   World world = testing::SquareRoom(5.0);
   Wall glass;

@@ -28,7 +28,7 @@ std::string RunToText(std::uint64_t seed, double seconds) {
   return text;
 }
 
-TEST_CASE("The same seed gives the same log; another seed another", "[drivers][simulator]") {
+TEST_CASE("The same seed gives the same log, another seed another", "[drivers][simulator]") {
   const std::string a = RunToText(7, 5.0), b = RunToText(7, 5.0), c = RunToText(8, 5.0);
   CHECK(a.size() > 10000);
   CHECK(a == b);

@@ -69,7 +69,7 @@ TEST_CASE("Intrinsics from rendered checkerboard views come back within 0.5 % of
     const BoardDetection found = DetectBoard(image, board, prepare);
     INFO(found.why_not);
     REQUIRE(found.found);
-    views.push_back({"view" + std::to_string(views.size()), found.corners});
+    views.push_back({"view" + std::to_string(views.size()), found.corners, {}});
   }
   StatusOr<IntrinsicsResult> result = CalibrateIntrinsics(views, {truth.width, truth.height}, board, {});
   REQUIRE(result.ok());
@@ -120,6 +120,69 @@ TEST_CASE("A heated board, warm at its centre, 16-bit and noisy, is found after 
   CHECK(std::min(worst, worst_reversed) < 0.5);
 }
 
+TEST_CASE("A coded board's marker hides its centre, and its other corners still calibrate the camera", "[calibration]") {
+  const CameraIntrinsics truth = Webcam();
+  BoardSpec board;
+  board.inner_columns = 11;  // MRT's board: 12 x 10 squares, the middle 4 x 4 under the marker
+  board.inner_rows = 9;
+  board.square_meters = 0.03;
+  BoardLook look;
+  look.noise = 2.0;
+  look.marker_squares = 4;
+  const CameraModel model(truth);
+  std::vector<BoardView> views;
+  for (const Eigen::Isometry3d& pose : VariedPoses(board)) {
+    const cv::Mat image = RenderBoard(truth, pose, board, look, views.size() + 1);
+    CHECK_FALSE(DetectBoard(image, board, {}).found);  // whole boards only: the marker defeats OpenCV's detectors
+    const BoardDetection found = DetectBoard(image, board, {}, PartialBoards::kAccept);
+    INFO("view " << views.size() << ": " << found.why_not);
+    REQUIRE(found.found);
+    CHECK(found.partial);
+    CHECK(found.corners.size() >= 60);  // of 99, those under the marker lost
+    CHECK(found.corners.size() < board.corner_count());
+    REQUIRE(found.board_points.size() == found.corners.size());
+    // Every corner is one of the board's, and its board point is that corner's up to where the
+    // lattice began (a shift, and maybe a turn of the board in its plane).
+    std::vector<cv::Point2f> true_pixels;
+    for (const cv::Point3f& p : board.CornerPoints()) {
+      const auto pixel = model.Project(pose * Eigen::Vector3d(p.x, p.y, 0));
+      REQUIRE(pixel);
+      true_pixels.emplace_back(static_cast<float>(pixel->x()), static_cast<float>(pixel->y()));
+    }
+    double worst = 0.0;
+    for (const cv::Point2f& c : found.corners) {
+      double nearest = 1e9;
+      for (const cv::Point2f& t : true_pixels) nearest = std::min(nearest, static_cast<double>(std::hypot(c.x - t.x, c.y - t.y)));
+      worst = std::max(worst, nearest);
+    }
+    CHECK(worst < 0.5);
+    CHECK(found.homography_rms_pixels < 2.0);
+    views.push_back({"view" + std::to_string(views.size()), found.corners, found.board_points});
+  }
+  StatusOr<IntrinsicsResult> result = CalibrateIntrinsics(views, {truth.width, truth.height}, board, {});
+  REQUIRE(result.ok());
+  CHECK(std::abs(result->intrinsics.fx - truth.fx) / truth.fx < 0.005);
+  CHECK(std::abs(result->intrinsics.fy - truth.fy) / truth.fy < 0.005);
+  CHECK(std::abs(result->intrinsics.cx - truth.cx) < 3.0);
+  CHECK(result->rms_pixels < 0.3);
+  CHECK(result->views_used() == 9);
+}
+
+TEST_CASE("A whole board smaller than the one declared is not taken for part of it", "[calibration]") {
+  const CameraIntrinsics truth = Webcam();
+  const BoardSpec board = Board();  // 9 x 6
+  BoardLook look;
+  look.noise = 2.0;
+  const cv::Mat image = RenderBoard(truth, BoardAhead(board, 0.8, 0.0, 0.0, 0.2, 0.1), board, look);
+  BoardSpec declared = board;
+  declared.inner_columns = 10;  // squares counted instead of inner corners
+  declared.inner_rows = 7;
+  const BoardDetection found = DetectBoard(image, declared, {}, PartialBoards::kAccept);
+  CHECK_FALSE(found.found);
+  CHECK(found.why_not.find("whole 9x6 grid") != std::string::npos);
+  CHECK(found.why_not.find("--board 10x7") != std::string::npos);
+}
+
 TEST_CASE("Bad calibration input is refused naming the cause", "[calibration]") {
   CHECK_FALSE(ParseBoardSize("9by6", 0.025).ok());
   CHECK_FALSE(ParseBoardSize("9x6", 0.0).ok());
@@ -132,12 +195,12 @@ TEST_CASE("Bad calibration input is refused naming the cause", "[calibration]") 
   CHECK_FALSE(none.found);
   CHECK_FALSE(none.why_not.empty());
   // Too few views, corners outside the image, a corner count that is not the board's.
-  std::vector<BoardView> one = {{"a.png", std::vector<cv::Point2f>(board.corner_count(), cv::Point2f(100, 100))}};
+  std::vector<BoardView> one = {{"a.png", std::vector<cv::Point2f>(board.corner_count(), cv::Point2f(100, 100)), {}}};
   CHECK(CalibrateIntrinsics(one, {640, 480}, board, {}).status().message().find("at least") != std::string::npos);
   std::vector<BoardView> outside = one;
   outside[0].corners[3] = cv::Point2f(900, 100);
   CHECK(CalibrateIntrinsics(outside, {640, 480}, board, {}).status().message().find("outside") != std::string::npos);
-  std::vector<BoardView> short_view = {{"b.png", std::vector<cv::Point2f>(10, cv::Point2f(1, 1))}};
+  std::vector<BoardView> short_view = {{"b.png", std::vector<cv::Point2f>(10, cv::Point2f(1, 1)), {}}};
   CHECK(CalibrateIntrinsics(short_view, {640, 480}, board, {}).status().message().find("b.png") != std::string::npos);
 }
 

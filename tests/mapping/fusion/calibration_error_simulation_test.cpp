@@ -109,7 +109,7 @@ CameraCalibration CalibrateOnScene(const sim::SimulatorOptions& options, int pos
     const cv::Mat celsius(frame->height, frame->width, CV_32FC1, frame->temperature_celsius.data());
     const calibration::BoardDetection found = calibration::DetectBoard(celsius, board, prepare);
     if (!found.found) continue;
-    views.push_back({"pose" + std::to_string(i), found.corners});
+    views.push_back({"pose" + std::to_string(i), found.corners, {}});
     std::vector<const LaserScan*> still;
     for (const LaserScan& s : scans) still.push_back(&s);
     merged.push_back(calibration::MedianOfStillScans(still));
