@@ -4,9 +4,9 @@ target_link_libraries(richmap_cli_flags PUBLIC richmap_mapping nlohmann_json::nl
 
 add_executable(richmap main.cpp serve_command.cpp sim_command.cpp eval_command.cpp slam_command.cpp map_command.cpp fusion_flags.cpp live_mapper.cpp
   train_detector_command.cpp detect_command.cpp detection_data.cpp detection_worker.cpp fake_hokuyo_command.cpp map_output.cpp
-  calibrate_command.cpp calibrate_extrinsics_command.cpp)
+  calibrate_command.cpp calibrate_extrinsics_command.cpp plan_command.cpp)
 target_compile_definitions(richmap PRIVATE RICHMAP_WEBUI_DIR="${CMAKE_SOURCE_DIR}/webui"
                            RICHMAP_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
-target_link_libraries(richmap PRIVATE richmap_cli_flags richmap_simulator richmap_replay richmap_hokuyo richmap_camera richmap_thermal richmap_server richmap_export opencv_imgcodecs)
+target_link_libraries(richmap PRIVATE richmap_cli_flags richmap_simulator richmap_replay richmap_hokuyo richmap_camera richmap_thermal richmap_server richmap_export richmap_plan opencv_imgcodecs)
 # The executable sits at the top of the build folder: `build/richmap`.
 set_target_properties(richmap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

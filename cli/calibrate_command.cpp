@@ -72,20 +72,6 @@ StatusOr<cv::Mat> ReadCalibrationImage(const std::string& path) {
   return image;
 }
 
-Status WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) return Status::Error("cannot write " + temporary + " (does its folder exist, is it writable?)");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) return Status::Error("cannot rename " + temporary + " to " + path + ": " + error.message());
-  return Status::Ok();
-}
-
 StatusOr<RigCalibration> ExistingCalibration(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::exists(path, error)) return RigCalibration{};

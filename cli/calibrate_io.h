@@ -19,8 +19,6 @@ namespace richmap::cli {
 StatusOr<std::vector<std::string>> ListCalibrationImages(const std::string& folder_or_glob);
 // 8-bit grey or BGR, or 16-bit grey; alpha dropped.
 StatusOr<cv::Mat> ReadCalibrationImage(const std::string& path);
-// Written beside, then renamed over: never a half-written calibration file.
-Status WriteFileAtomically(const std::string& path, const std::string& text);
 // The file at `path` if it exists (to merge into), an empty rig if it does not.
 StatusOr<RigCalibration> ExistingCalibration(const std::string& path);
 std::optional<CameraCalibration>* CameraSlot(RigCalibration* rig, const std::string& camera);

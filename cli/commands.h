@@ -18,6 +18,7 @@ int RunTrainDetector(const std::vector<std::string>& args);
 int RunDetect(const std::vector<std::string>& args);
 int RunFakeHokuyo(const std::vector<std::string>& args);
 int RunCalibrate(const std::vector<std::string>& args);
+int RunPlan(const std::vector<std::string>& args);
 
 // The simulator options: the built-in defaults, overridden by a config file if given.
 StatusOr<sim::SimulatorOptions> LoadSimulatorOptions(const std::string& config_path);

@@ -1,6 +1,7 @@
 #pragma once
 // Reads a whole text file for the subcommands; the error names the path.
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -18,6 +19,21 @@ inline StatusOr<std::string> ReadTextFile(const std::string& path) {
   text << in.rdbuf();
   if (in.bad()) return Status::Error(path + ": read failed");
   return text.str();
+}
+
+// Written beside, then renamed over: never a half-written file (a calibration, a plan).
+inline Status WriteFileAtomically(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) return Status::Error("cannot write " + temporary + " (does its folder exist, is it writable?)");
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) return Status::Error("cannot rename " + temporary + " to " + path + ": " + error.message());
+  return Status::Ok();
 }
 
 // A `t x y theta` trajectory file; errors name the file and line.

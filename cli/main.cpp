@@ -24,6 +24,7 @@ commands:
   detect   run a cascade on a folder of photos and score it against their labels
   fake-hokuyo  serve a log's (or the simulator's) scans as a SCIP 2.0 laser, with injected faults
   calibrate  camera intrinsics from checkerboard images, laser->camera extrinsics (Zhang & Pless)
+  plan     a printable plan (PDF, SVG) or GeoJSON of a map `map` wrote, at true scale
   eval     score a trajectory against relations (Kuemmerle et al. 2009) or a true trajectory
 
 Run `richmap COMMAND --help` for a command's flags.
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
     if (command == "detect") return richmap::cli::RunDetect(args);
     if (command == "fake-hokuyo") return richmap::cli::RunFakeHokuyo(args);
     if (command == "calibrate") return richmap::cli::RunCalibrate(args);
+    if (command == "plan") return richmap::cli::RunPlan(args);
   } catch (const std::exception& e) {
     std::cerr << "richmap " << command << ": " << e.what() << "\n";
     return 1;

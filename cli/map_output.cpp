@@ -8,6 +8,7 @@
 #include "server/export/map_image.h"
 #include "server/export/rich_layers_export.h"
 #include "server/http/api.h"
+#include "server/plan/plan_input.h"
 
 namespace richmap::cli {
 
@@ -25,6 +26,10 @@ Status WriteRichMapFiles(const RichMapper& mapper, const std::string& prefix, co
   out << instances.dump(2) << "\n";
   out.flush();
   if (!out) return Status::Error("cannot write " + prefix + ".instances.json");
+
+  std::vector<Eigen::Vector2d> path;
+  for (const Rigid2& node : mapper.slam().BestTrajectory()) path.push_back(node.translation());
+  if (Status s = server::WritePathJson(path, mapper.latest_stamp_seconds(), prefix); !s.ok()) return s;
 
   // Hot zones at the console's default alert threshold, each with its mean and peak.
   nlohmann::json zones = nlohmann::json::array();

@@ -1,7 +1,8 @@
 #pragma once
 // The rich map's files, as `richmap map --out-map` and `richmap serve --out-map` write them:
 // PREFIX.{pgm,yaml,png} occupancy, the temperature and object layers, PREFIX.instances.json,
-// PREFIX.hot_zones.json (each region at or above kHotZoneCelsius with its mean and peak).
+// PREFIX.hot_zones.json (each region at or above kHotZoneCelsius with its mean and peak),
+// PREFIX.path.json (the best trajectory's nodes, for `richmap plan`).
 
 #include <string>
 

@@ -19,6 +19,7 @@ packages=(
   aravis-tools            # arv-fake-gv-camera-0.8: the fake GigE camera the thermal driver's test streams from
   libcairo2-dev           # vector plans, PDF and SVG (server/plan)
   poppler-utils           # pdftoppm / pdftotext: the plan tests measure the printed page
+  fonts-dejavu-core       # the plans' text (Cairo finds it through fontconfig)
   curl python3            # the live-device CLI tests query /api/v1 and score trajectories (tests/cli/*.sh)
 )
 # The console's browser tests: Debian's Chromium driven by playwright-core from npm.

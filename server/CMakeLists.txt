@@ -5,8 +5,14 @@
 add_library(richmap_export STATIC export/map_image.cpp export/rich_layers_export.cpp)
 target_link_libraries(richmap_export PUBLIC richmap_mapping PRIVATE richmap_codec)
 
+# Plans: the vector model from the layers, drawn through Cairo (PDF) and as SVG, and GeoJSON.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(richmap_plan STATIC plan/plan_model.cpp plan/plan_render.cpp plan/plan_geojson.cpp plan/plan_input.cpp)
+target_link_libraries(richmap_plan PUBLIC richmap_mapping richmap_export nlohmann_json::nlohmann_json opencv_imgproc PRIVATE PkgConfig::CAIRO)
+
 add_library(richmap_server_routing STATIC http/api.cpp http/static_files.cpp http/http_types.cpp)
-target_link_libraries(richmap_server_routing PUBLIC richmap_mapping richmap_export nlohmann_json::nlohmann_json)
+target_link_libraries(richmap_server_routing PUBLIC richmap_mapping richmap_export richmap_plan nlohmann_json::nlohmann_json)
 
 add_library(richmap_server_protocol STATIC protocol/client_command_protocol.cpp)
 target_link_libraries(richmap_server_protocol PUBLIC nlohmann_json::nlohmann_json)

@@ -82,7 +82,8 @@ richmap_test(server_tests
     server/protocol_doc_test.cpp
     server/tls_test.cpp
     server/video_frame_test.cpp
-  LIBS richmap_server OpenSSL::SSL OpenSSL::Crypto)
+    server/plan_test.cpp
+  LIBS richmap_server richmap_plan OpenSSL::SSL OpenSSL::Crypto)
 
 richmap_test(cli_tests
   SOURCES cli/flags_test.cpp cli/robot_config_test.cpp

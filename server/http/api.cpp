@@ -1,6 +1,13 @@
 #include "server/http/api.h"
 
+#include <map>
+#include <optional>
+#include <sstream>
+
 #include "server/export/map_image.h"
+#include "server/plan/plan_geojson.h"
+#include "server/plan/plan_input.h"
+#include "server/plan/plan_render.h"
 
 namespace richmap::server {
 
@@ -28,7 +35,100 @@ HttpResponse ApiRouter::Handle(const HttpRequest& request) const {
     if (!snapshot) return JsonError(503, "no map yet");
     return MapRequest(path, *snapshot);
   }
+  if (path == "/api/v1/plan.pdf" || path == "/api/v1/plan.svg" || path == "/api/v1/plan.geojson") {
+    if (request.method != "GET") return JsonError(405, "GET only");
+    if (!Authorize(request, Role::kCommander)) return JsonError(403, "forbidden");
+    SnapshotPtr snapshot = snapshot_ ? snapshot_() : nullptr;
+    if (!snapshot) return JsonError(503, "no map yet");
+    return PlanRequest(path, request, *snapshot);
+  }
   return JsonError(404, "no such API endpoint: " + path);
+}
+
+namespace {
+
+int HexDigit(char c) {
+  if (c >= '0' && c <= '9') return c - '0';
+  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+  return -1;
+}
+
+// The query's parameters, percent-decoded ('+' is a space), or an error naming the bad one.
+StatusOr<std::map<std::string, std::string>> QueryParameters(const std::string& target) {
+  std::map<std::string, std::string> values;
+  const std::size_t question = target.find('?');
+  if (question == std::string::npos) return values;
+  std::stringstream parts(target.substr(question + 1));
+  std::string part;
+  while (std::getline(parts, part, '&')) {
+    if (part.empty()) continue;
+    const std::size_t eq = part.find('=');
+    auto decode = [](const std::string& raw, std::string* out) {
+      for (std::size_t i = 0; i < raw.size(); ++i) {
+        if (raw[i] == '+') {
+          *out += ' ';
+        } else if (raw[i] == '%') {
+          if (i + 2 >= raw.size() || HexDigit(raw[i + 1]) < 0 || HexDigit(raw[i + 2]) < 0) return false;
+          *out += static_cast<char>(HexDigit(raw[i + 1]) * 16 + HexDigit(raw[i + 2]));
+          i += 2;
+        } else {
+          *out += raw[i];
+        }
+      }
+      return true;
+    };
+    std::string key, value;
+    if (!decode(part.substr(0, eq), &key) || !decode(eq == std::string::npos ? "" : part.substr(eq + 1), &value)) {
+      return Status::Error("bad percent-encoding in the query parameter '" + part.substr(0, 40) + "'");
+    }
+    values[key] = value;
+  }
+  return values;
+}
+
+}  // namespace
+
+HttpResponse ApiRouter::PlanRequest(const std::string& path, const HttpRequest& request, const MapSnapshot& snapshot) const {
+  StatusOr<std::map<std::string, std::string>> query = QueryParameters(request.target);
+  if (!query.ok()) return JsonError(400, query.status().message());
+  query->erase("token");  // the access token may come as a parameter; it is not a plan option
+  std::optional<GeoAnchor> anchor;
+  if (auto a = query->find("anchor"); a != query->end()) {
+    if (path != "/api/v1/plan.geojson") return JsonError(400, "anchor is for plan.geojson only");
+    StatusOr<GeoAnchor> parsed = ParseGeoAnchor(a->second);
+    if (!parsed.ok()) return JsonError(400, parsed.status().message());
+    anchor = *parsed;
+    query->erase(a);
+  }
+  StatusOr<PlanOptions> options = ParsePlanOptions(*query);
+  if (!options.ok()) return JsonError(400, options.status().message());
+  options->date_text = UtcNowText();
+  StatusOr<PlanModel> model = BuildPlanModel(PlanInputFromSnapshot(snapshot));
+  if (!model.ok()) return JsonError(503, model.status().message());
+  HttpResponse r;
+  r.headers.emplace_back("Cache-Control", "no-store");
+  const std::string name = "plan-v" + std::to_string(snapshot.version);
+  if (path == "/api/v1/plan.geojson") {
+    r.content_type = "application/geo+json";
+    r.body = PlanGeoJson(*model, anchor);
+    r.headers.emplace_back("Content-Disposition", "attachment; filename=\"" + name + ".geojson\"");
+    return r;
+  }
+  if (path == "/api/v1/plan.svg") {
+    StatusOr<std::string> svg = RenderPlanSvg(*model, *options);
+    if (!svg.ok()) return JsonError(400, svg.status().message());
+    r.content_type = "image/svg+xml";
+    r.body = std::move(*svg);
+    r.headers.emplace_back("Content-Disposition", "attachment; filename=\"" + name + ".svg\"");
+    return r;
+  }
+  StatusOr<std::vector<std::uint8_t>> pdf = RenderPlanPdf(*model, *options);
+  if (!pdf.ok()) return JsonError(400, pdf.status().message());
+  r.content_type = "application/pdf";
+  r.body.assign(pdf->begin(), pdf->end());
+  r.headers.emplace_back("Content-Disposition", "attachment; filename=\"" + name + ".pdf\"");
+  return r;
 }
 
 nlohmann::json ObjectsJson(const std::vector<ObjectInstance>& instances) {

@@ -2,7 +2,9 @@
 // ApiRouter: routes /api/v1/* to their handlers and everything else to the console's
 // static files. Endpoints: status; map (metadata); map/occupancy.png (to-scale plan, north
 // up, one pixel a cell); map/occupancy.pgm and map/occupancy.yaml (ROS map_server);
-// trajectory; objects (the gas cylinders and extinguishers found). (feeds/front.mjpg and feeds/thermal.mjpg are streams, served by
+// trajectory; objects (the gas cylinders and extinguishers found); plan.pdf, plan.svg and
+// plan.geojson (server/plan: vector plans at true scale; ?scale=&paper=&layers=&title=&north=,
+// and &anchor=LAT,LON,HEADING for GeoJSON; commander only, as every export). (feeds/front.mjpg and feeds/thermal.mjpg are streams, served by
 // http_server.cpp.) Every request passes through Authorize() first — the one place the
 // security work will check roles (commander: drive, reset, export; viewer: read-only).
 
@@ -38,6 +40,7 @@ class ApiRouter {
     return AccessPolicy::Permits(access_.RoleOf(request), needed);
   }
   HttpResponse MapRequest(const std::string& path, const MapSnapshot& snapshot) const;
+  HttpResponse PlanRequest(const std::string& path, const HttpRequest& request, const MapSnapshot& snapshot) const;
 
   StaticFiles static_files_;
   JsonProvider status_;
