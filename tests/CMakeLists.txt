@@ -131,6 +131,10 @@ add_test(NAME "calibrate recovers both cameras' intrinsics and laser extrinsics 
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_scene.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/calibrate_scene)
 set_tests_properties("calibrate recovers both cameras' intrinsics and laser extrinsics on the simulator's calibration scene, and refuses bad input"
   PROPERTIES TIMEOUT 600)
+add_test(NAME "richmap plan prints the warehouse at 1:100 on A3 to within 1 % on the page, and writes SVG layers and RFC 7946 GeoJSON"
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_warehouse.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/plan_warehouse)
+set_tests_properties("richmap plan prints the warehouse at 1:100 on A3 to within 1 % on the page, and writes SVG layers and RFC 7946 GeoJSON"
+  PROPERTIES TIMEOUT 600)
 # A real UVC camera where the machine has one; skipped (exit 77) where it has none.
 add_test(NAME "serve --camera v4l2:///dev/videoN passes a local camera's frames to the console"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/v4l2_camera.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/v4l2_camera)

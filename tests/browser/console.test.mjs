@@ -116,6 +116,21 @@ test('a layer toggles off and on', async () => {
   assert.equal(await page.evaluate(() => window.richmap.view.layers.occupancy), true);
 });
 
+test('Export plan links fetch a PDF and GeoJSON of the live map at the chosen paper and scale', async () => {
+  await page.selectOption('#plan-paper', 'A4');
+  await page.selectOption('#plan-scale', 'fit');
+  const href = await page.getAttribute('#plan-pdf', 'href');
+  assert.match(href, /^\/api\/v1\/plan\.pdf\?paper=A4&scale=fit/);
+  const fetched = await page.evaluate(async () => {
+    const pdf = await fetch(document.getElementById('plan-pdf').href);
+    const geojson = await fetch(document.getElementById('plan-geojson').href);
+    return { status: pdf.status, type: pdf.headers.get('content-type'), head: (await pdf.text()).slice(0, 5),
+      geo: (await geojson.json()).type };
+  });
+  assert.deepEqual(fetched, { status: 200, type: 'application/pdf', head: '%PDF-', geo: 'FeatureCollection' });
+  await page.screenshot({ path: `${artifacts}/03c-export-plan.png` });
+});
+
 test('pinch zoom with two fingers changes the scale', async () => {
   const scale = await page.evaluate(() => window.richmap.view.scale);
   const cdp = await page.context().newCDPSession(page);

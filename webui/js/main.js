@@ -106,3 +106,19 @@ function refreshAlerts() {
   document.getElementById('alerts-box').hidden = lines.length === 0;
 }
 attachTeleop(document.getElementById('teleop'), document.getElementById('stick'), (c) => connection.send(c));
+
+// Export plan: links to the server's plan endpoints with the chosen paper and scale (and the
+// commander's token, as every export needs it when one is set).
+function refreshPlanLinks() {
+  const token = new URLSearchParams(location.search).get('token');
+  const query = new URLSearchParams({
+    paper: document.getElementById('plan-paper').value,
+    scale: document.getElementById('plan-scale').value,
+  });
+  if (token) query.set('token', token);
+  for (const format of ['pdf', 'svg', 'geojson']) {
+    document.getElementById(`plan-${format}`).href = `/api/v1/plan.${format}?${query}`;
+  }
+}
+for (const id of ['plan-paper', 'plan-scale']) document.getElementById(id).addEventListener('change', refreshPlanLinks);
+refreshPlanLinks();

@@ -99,6 +99,8 @@ export class MapView {
     g.fillStyle = '#7f8285';
     g.fillRect(0, 0, w, h);
     g.imageSmoothingEnabled = false;
+    const cellPixels = this.tiles.resolution * this.scale * this.dpr;
+    const thicken = cellPixels < 2 ? Math.ceil(2 - cellPixels) : 0;
     for (const [layer, on] of [[OCCUPANCY, this.layers.occupancy], [TEMPERATURE, this.layers.temperature],
       [OBJECTS, this.layers.objects]]) {
       if (!on) continue;
@@ -109,6 +111,16 @@ export class MapView {
         const side = size * this.scale * this.dpr;
         if (x0 > w || y0 > h || x0 + side < 0 || y0 + side < 0) continue;
         g.drawImage(tile.canvas, x0, y0, side + 0.5, side + 0.5);
+        if (thicken > 0) {
+          // Cells under 2 px: draw the tile again a pixel over, so a wall one cell thick
+          // shows 2 px wide and its temperature colour can be seen (as the plan does). For
+          // occupancy 'darken' spreads the walls without spreading free space.
+          g.globalCompositeOperation = layer === OCCUPANCY ? 'darken' : 'source-over';
+          for (const [dx, dy] of [[thicken, 0], [0, thicken], [thicken, thicken]]) {
+            g.drawImage(tile.canvas, x0 + dx, y0 + dy, side + 0.5, side + 0.5);
+          }
+          g.globalCompositeOperation = 'source-over';
+        }
       }
     }
     if (this.layers.objects) this.drawObjects(g);
