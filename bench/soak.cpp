@@ -3,7 +3,8 @@
 // viewer keeps one control request in flight (a command the server must answer). Each minute
 // it samples the server's resident memory and CPU, the mapper's progress and queue, and the
 // viewers' largest backlogs from /api/v1/status; at the end it judges the run:
-//   - RSS growth after the first 10 minutes < 5 % (no leak, no queue that grows with time);
+//   - RSS growth after the first 10 minutes < 5 % (no leak, no queue that grows with time):
+//     the peaks of minutes 10-20 and of the last ten, and the trend of the samples after 10;
 //   - no control message lost: every request a live connection sent was answered;
 //   - the mapper never stalled: it processed scans in every minute, and its queue stayed short.
 // Usage: soak RICHMAP_BINARY [--seconds 3600] [--viewers 50] [--sample-seconds 60]
@@ -312,20 +313,42 @@ int main(int argc, char** argv) {
     (ok ? passed : failed)++;
     std::printf("%s: %s\n", ok ? "PASS" : "FAIL", what.c_str());
   };
+  // RSS swings by a tenth within a minute (particles' maps diverge, resampling drops them, and
+  // the server hands freed pages back), so growth compares like with like: the peak of the
+  // ten minutes after minute 10 against the peak of the last ten, and the least-squares trend
+  // of every sample after minute 10 carried over the rest of the run. Both must stay under 5 %.
+  // (A single sample at minute 10 against the highest of fifty later ones measures the swing.)
   double reference = 0, worst_after = 0;
+  const double end_minutes = samples.empty() ? 0.0 : samples.back().minutes;
+  std::vector<std::pair<double, double>> after;
   for (const Sample& s : samples) {
-    if (reference == 0 && s.minutes >= 10.0 - 1e-6) reference = s.rss_mb;
-    if (reference > 0) worst_after = std::max(worst_after, s.rss_mb);
+    if (s.minutes >= 10.0 - 1e-6 && s.minutes < 20.0 - 1e-6) reference = std::max(reference, s.rss_mb);
+    if (s.minutes > end_minutes - 10.0 + 1e-6 && s.minutes >= 20.0 - 1e-6) worst_after = std::max(worst_after, s.rss_mb);
+    if (s.minutes >= 10.0 - 1e-6) after.emplace_back(s.minutes, s.rss_mb);
   }
-  if (reference == 0 && !samples.empty()) {  // a run shorter than 10 minutes: against its first sample
+  if (reference == 0 && !samples.empty()) {  // a run shorter than 20 minutes: its first sample against its peak
     reference = samples.front().rss_mb;
     for (const Sample& s : samples) worst_after = std::max(worst_after, s.rss_mb);
+    after.clear();
   }
+  double slope_mb_per_minute = 0.0;
+  if (after.size() >= 3) {
+    double mt = 0, mv = 0;
+    for (const auto& [t, v] : after) mt += t, mv += v;
+    mt /= after.size(), mv /= after.size();
+    double num = 0, den = 0;
+    for (const auto& [t, v] : after) num += (t - mt) * (v - mv), den += (t - mt) * (t - mt);
+    slope_mb_per_minute = den > 0 ? num / den : 0.0;
+  }
+  const double trend_mb = slope_mb_per_minute * std::max(0.0, end_minutes - 10.0);
   WriteSvg(samples, svg_path, reference);
-  char line[256];
-  std::snprintf(line, sizeof(line), "RSS after the first 10 minutes: %.1f MB at minute 10, at most %.1f MB later (%+.1f %%, limit +5 %%)",
-                reference, worst_after, 100.0 * (worst_after / std::max(1e-9, reference) - 1.0));
-  judge(worst_after <= 1.05 * reference, line);
+  char line[320];
+  std::snprintf(line, sizeof(line),
+                "RSS after the first 10 minutes: peak %.1f MB in minutes 10-20, %.1f MB in the last 10 (%+.1f %%); trend %+.3f MB/min, "
+                "%+.1f MB (%+.1f %%) over minutes 10-%.0f (limits +5 %%)",
+                reference, worst_after, 100.0 * (worst_after / std::max(1e-9, reference) - 1.0), slope_mb_per_minute, trend_mb,
+                100.0 * trend_mb / std::max(1e-9, reference), end_minutes);
+  judge(worst_after <= 1.05 * reference && trend_mb <= 0.05 * reference, line);
   const std::uint64_t requests = totals.requests, answers = totals.answers, abandoned = totals.abandoned;
   // At the end each viewer may have one request in flight.
   const std::int64_t lost = static_cast<std::int64_t>(requests) - static_cast<std::int64_t>(answers + abandoned) - viewers;

@@ -236,8 +236,8 @@ int RunIntrinsics(const std::vector<std::string>& args) {
   flags.String("model", "brown5", "distortion: brown5 (k1 k2 p1 p2 k3) or brown4 (k3 = 0)");
   flags.Bool("thermal-images", "prepare the images as thermal ones (stretch, denoise, upscale) even if 8-bit; --camera thermal implies it");
   flags.String("report", "", "a folder for the drawn views (corners, residuals) and the coverage picture");
-  flags.Bool("whole-boards-only", "refuse views where only part of the board is found (by default a view with a third of its corners or more "
-             "is used: a coded board's marker, a corner outside the image)");
+  flags.Bool("whole-boards-only", "never use views where only part of the board is found (by default, when fewer than 10 whole boards are "
+             "found, views with a third of the corners or more are used: a coded board's marker, a corner outside the image)");
   if (std::optional<int> exit = flags.ParseForCommand(args)) return *exit;
   auto fail = [](const std::string& message) {
     std::cerr << "calibrate intrinsics: " << message << "\n";
@@ -274,6 +274,28 @@ int RunIntrinsics(const std::vector<std::string>& args) {
     views.push_back({std::filesystem::path(input->names[i]).filename().string(), found.corners,
                      found.partial ? found.board_points : std::vector<cv::Point3f>{}});
     if (found.partial) partial.push_back({{"image", input->names[i]}, {"corners", found.corners.size()}});
+  }
+  // Partial views place the camera less well than whole ones (fewer corners, a pose less
+  // constrained: on the simulator's scene their RMS was 2-4x the whole views', and with them
+  // fx moved from 0.016 % to 0.081 % off and the extrinsics' translation past 5 mm). So they
+  // are the fallback: used when fewer than kEnoughWholeViews whole boards were found.
+  constexpr std::size_t kEnoughWholeViews = 10;
+  const std::size_t whole_views = views.size() - partial.size();
+  json partial_unused = json::array();
+  if (!partial.empty() && whole_views >= kEnoughWholeViews) {
+    std::vector<BoardView> kept;
+    std::vector<std::size_t> kept_of_view(views.size(), static_cast<std::size_t>(-1));
+    for (std::size_t v = 0; v < views.size(); ++v) {
+      if (!views[v].board_points.empty()) continue;
+      kept_of_view[v] = kept.size();
+      kept.push_back(views[v]);
+    }
+    for (std::size_t& v : view_of_image) {
+      if (v != static_cast<std::size_t>(-1)) v = kept_of_view[v];
+    }
+    views = std::move(kept);
+    partial_unused = std::move(partial);
+    partial = json::array();
   }
   if (views.empty()) {
     if (!flags.GetString("report").empty()) {
@@ -323,6 +345,7 @@ int RunIntrinsics(const std::vector<std::string>& args) {
   out["images"] = input->images.size();
   out["views_found"] = views.size();
   out["views_partial"] = partial;
+  out["views_partial_not_used"] = partial_unused;  // enough whole boards were found
   out["views_used"] = result->views_used();
   out["views_dropped"] = dropped;
   out["board_not_found"] = not_found;

@@ -135,6 +135,8 @@ int RunSim(const std::vector<std::string>& args) {
     std::cerr << "sim: " << options.status().message() << "\n";
     return 1;
   }
+  // --laser-only changes what is logged, not the rig: its calibration still has both cameras.
+  const sim::SimulatorOptions rig_options = *options;
   if (flags.GetBool("laser-only")) {
     options->thermal.enabled = false;
     options->camera.enabled = false;
@@ -170,8 +172,13 @@ int RunSim(const std::vector<std::string>& args) {
     truth << std::fixed;
   }
   if (!flags.GetString("out-calibration").empty()) {
+    const RigCalibration rig = sim::TrueCalibration(rig_options);
+    if (!rig.thermal && !rig.visible) {
+      std::cerr << "sim: --out-calibration: the simulated rig has no camera to calibrate\n";
+      return 1;
+    }
     std::ofstream calibration(flags.GetString("out-calibration"));
-    calibration << FormatCalibrationYaml(sim::TrueCalibration(*options));
+    calibration << FormatCalibrationYaml(rig);
     calibration.flush();
     if (!calibration) {
       std::cerr << "sim: cannot write " << flags.GetString("out-calibration") << "\n";

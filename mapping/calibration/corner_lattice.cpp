@@ -293,9 +293,23 @@ CornerLattice FindCornerLattice(const cv::Mat& grey, int max_columns, int max_ro
   }
   std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
   const int window = std::clamp(static_cast<int>(0.25f * steps[steps.size() / 2]), 3, 16);
-  cv::cornerSubPix(grey, best.pixels, cv::Size(window, window), cv::Size(-1, -1),
+  // A corner whose window would leave the image is placed from half a window and pulled
+  // inwards; a board cut by the image's edge loses those (on the simulator's scene they made
+  // the partial views' RMS two to four times the whole ones').
+  const int margin = window + 2;
+  CornerLattice inside;
+  inside.columns = best.columns;
+  inside.rows = best.rows;
+  for (std::size_t i = 0; i < best.pixels.size(); ++i) {
+    const cv::Point2f& p = best.pixels[i];
+    if (p.x < margin || p.y < margin || p.x > grey.cols - 1 - margin || p.y > grey.rows - 1 - margin) continue;
+    inside.pixels.push_back(p);
+    inside.indices.push_back(best.indices[i]);
+  }
+  if (static_cast<int>(inside.pixels.size()) < min_corners) return CornerLattice{};
+  cv::cornerSubPix(grey, inside.pixels, cv::Size(window, window), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 40, 0.01));
-  return best;
+  return inside;
 }
 
 }  // namespace richmap::calibration
