@@ -275,6 +275,15 @@ int RunIntrinsics(const std::vector<std::string>& args) {
                      found.partial ? found.board_points : std::vector<cv::Point3f>{}});
     if (found.partial) partial.push_back({{"image", input->names[i]}, {"corners", found.corners.size()}});
   }
+  // A whole grid smaller than the declared board, with room round it for the rest, cannot be
+  // part of that board: the declared size is wrong (squares counted for inner corners), and
+  // the partial views that did pass are then sub-grids of the real board, not the board.
+  for (const json& miss : not_found) {
+    const std::string why = miss["why"];
+    if (why.find("grid of inner corners was found, with room around it") != std::string::npos) {
+      return fail(miss["image"].get<std::string>() + ": " + why + " (no " + flags.GetString("board") + " board found whole)");
+    }
+  }
   // Partial views place the camera less well than whole ones (fewer corners, a pose less
   // constrained: on the simulator's scene their RMS was 2-4x the whole views', and with them
   // fx moved from 0.016 % to 0.081 % off and the extrinsics' translation past 5 mm). So they
