@@ -275,10 +275,12 @@ int RunIntrinsics(const std::vector<std::string>& args) {
                      found.partial ? found.board_points : std::vector<cv::Point3f>{}});
     if (found.partial) partial.push_back({{"image", input->names[i]}, {"corners", found.corners.size()}});
   }
-  // A whole grid smaller than the declared board, with room round it for the rest, cannot be
-  // part of that board: the declared size is wrong (squares counted for inner corners), and
-  // the partial views that did pass are then sub-grids of the real board, not the board.
-  for (const json& miss : not_found) {
+  // No whole board anywhere, and a whole smaller grid with room round it for the rest: the
+  // declared size is wrong (squares counted for inner corners), and the partial views that did
+  // pass are sub-grids of the real board. (Where whole boards were found the size is right, and
+  // such a view is a board half in shadow: Kazmierczak's RGB3 shows a whole 5x8 of its 9x6.)
+  const bool any_whole = std::any_of(views.begin(), views.end(), [](const BoardView& v) { return v.board_points.empty(); });
+  for (const json& miss : any_whole ? json::array() : not_found) {
     const std::string why = miss["why"];
     if (why.find("grid of inner corners was found, with room around it") != std::string::npos) {
       return fail(miss["image"].get<std::string>() + ": " + why + " (no " + flags.GetString("board") + " board found whole)");
