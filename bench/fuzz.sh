@@ -28,6 +28,7 @@ run_one() {
   "$fuzz_dir/tests/fuzz/$target" -max_total_time="$seconds" -runs=10000000 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1 \
     -artifact_prefix="$work/$target-" "$work/$target" "tests/fuzz/corpus/$target" >"$work/$target.log" 2>&1 || true
 }
+export LSAN_OPTIONS="suppressions=$(cd "$(dirname "$0")/.." && pwd)/tests/fuzz/lsan.supp"
 export -f run_one
 touch "$work/.start"
 printf '%s\n' "${targets[@]}" | xargs -P "${FUZZ_JOBS:-2}" -I{} bash -c 'run_one "$@"' _ {} "$seconds" "$work" "$fuzz_dir"

@@ -183,11 +183,14 @@ if(RICHMAP_FUZZ_BIN)
       COMMAND ${RICHMAP_FUZZ_BIN}/${target} -max_total_time=15 -rss_limit_mb=2048 -timeout=10 -print_final_stats=1
               -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/${target}- ${work}
               ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
-    set_tests_properties("fuzz smoke: ${target} for 15 s finds nothing" PROPERTIES TIMEOUT 120)
+    set_tests_properties("fuzz smoke: ${target} for 15 s finds nothing" PROPERTIES TIMEOUT 120
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp")
     file(GLOB regressions ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}/*)
     if(regressions)
       add_test(NAME "fuzz regressions: ${target} survives every input that once failed it"
         COMMAND ${RICHMAP_FUZZ_BIN}/${target} -runs=1 ${regressions})
+      set_tests_properties("fuzz regressions: ${target} survives every input that once failed it" PROPERTIES
+        ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/lsan.supp")
     endif()
   endforeach()
 endif()
