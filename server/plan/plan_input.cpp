@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -78,6 +79,20 @@ Status ReadYaml(const std::string& path, GridGeometry* g, std::string* image) {
   if (!resolution) return Status::Error(path + ": no plausible 'resolution:' (metres per cell, 0.005..1)");
   if (!origin) return Status::Error(path + ": no plausible 'origin: [x, y, yaw]'");
   if (image->empty()) return Status::Error(path + ": no 'image:'");
+  return Status::Ok();
+}
+
+// A JSON file that may be absent: when present it is parsed and handed to `use`; a parse
+// error, or anything `use` throws on (a missing key, a bad value), names the file.
+Status ReadOptionalJson(const std::string& path, const std::function<void(const nlohmann::json&)>& use) {
+  if (!std::ifstream(path).good()) return Status::Ok();
+  StatusOr<std::string> text = ReadWhole(path);
+  if (!text.ok()) return text.status();
+  try {
+    use(nlohmann::json::parse(*text));
+  } catch (const std::exception& e) {
+    return Status::Error(path + ": " + e.what());
+  }
   return Status::Ok();
 }
 
@@ -160,12 +175,7 @@ StatusOr<PlanInput> LoadPlanInput(const std::string& prefix) {
     }
   }
 
-  const std::string instances_path = prefix + ".instances.json";
-  if (std::ifstream(instances_path).good()) {
-    StatusOr<std::string> text = ReadWhole(instances_path);
-    if (!text.ok()) return text.status();
-    try {
-      const nlohmann::json j = nlohmann::json::parse(*text);
+  Status objects = ReadOptionalJson(prefix + ".instances.json", [&](const nlohmann::json& j) {
       auto instance = [&](const nlohmann::json& o) {
         ObjectInstance i;
         i.object_class = ObjectClassFromString(o.at("class").get<std::string>());
@@ -186,16 +196,9 @@ StatusOr<PlanInput> LoadPlanInput(const std::string& prefix) {
         input.stamp_seconds = std::max(input.stamp_seconds, input.removed.back().removed_seconds);
       }
       for (const ObjectInstance& o : input.objects) input.stamp_seconds = std::max(input.stamp_seconds, o.last_seen_seconds);
-    } catch (const std::exception& e) {
-      return Status::Error(instances_path + ": " + e.what());
-    }
-  }
-  const std::string path_path = prefix + ".path.json";
-  if (std::ifstream(path_path).good()) {
-    StatusOr<std::string> text = ReadWhole(path_path);
-    if (!text.ok()) return text.status();
-    try {
-      const nlohmann::json parsed = nlohmann::json::parse(*text);
+  });
+  if (!objects.ok()) return objects;
+  Status path = ReadOptionalJson(prefix + ".path.json", [&](const nlohmann::json& parsed) {
       const double stamp = parsed.value("stamp_seconds", 0.0);
       if (std::isfinite(stamp)) input.stamp_seconds = std::max(input.stamp_seconds, stamp);
       for (const nlohmann::json& p : parsed.at("poses")) {
@@ -203,10 +206,8 @@ StatusOr<PlanInput> LoadPlanInput(const std::string& prefix) {
         if (!point.allFinite()) throw std::runtime_error("a pose is not finite");
         input.path_meters.push_back(point);
       }
-    } catch (const std::exception& e) {
-      return Status::Error(path_path + ": " + e.what());
-    }
-  }
+  });
+  if (!path.ok()) return path;
   return input;
 }
 
