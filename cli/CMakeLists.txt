@@ -7,6 +7,6 @@ add_executable(richmap main.cpp serve_command.cpp sim_command.cpp eval_command.c
   calibrate_command.cpp calibrate_extrinsics_command.cpp plan_command.cpp)
 target_compile_definitions(richmap PRIVATE RICHMAP_WEBUI_DIR="${CMAKE_SOURCE_DIR}/webui"
                            RICHMAP_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
-target_link_libraries(richmap PRIVATE richmap_cli_flags richmap_simulator richmap_replay richmap_hokuyo richmap_camera richmap_thermal richmap_server richmap_export richmap_plan opencv_imgcodecs)
+target_link_libraries(richmap PRIVATE richmap_cli_flags richmap_simulator richmap_replay richmap_hokuyo richmap_camera richmap_thermal richmap_server richmap_state richmap_export richmap_plan opencv_imgcodecs)
 # The executable sits at the top of the build folder: `build/richmap`.
 set_target_properties(richmap PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

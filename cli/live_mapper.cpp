@@ -38,6 +38,18 @@ std::vector<std::pair<double, Rigid2>> LiveMapper::Trajectory() const {
   return out;
 }
 
+Status LiveMapper::Resume(const SavedMap& saved) {
+  // Nothing was pushed yet, so the mapper thread waits on the queue and touches nothing: the
+  // queue's lock orders this before everything it will do.
+  if (Status s = mapper_.Resume(saved); !s.ok()) return s;
+  version_ = saved.version;
+  Publish();
+  std::lock_guard<std::mutex> lock(mutex_);
+  pose_ = mapper_.latest_pose();
+  pose_stamp_ = mapper_.latest_stamp_seconds();
+  return Status::Ok();
+}
+
 server::SnapshotPtr LiveMapper::Latest() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return latest_;
@@ -85,6 +97,7 @@ void LiveMapper::Publish() {
   snapshot->removed_objects.assign(mapper_.removed_instances().begin(), mapper_.removed_instances().end());
   snapshot->map_from_robot = mapper_.latest_pose();
   for (const Rigid2& node : mapper_.slam().BestTrajectory()) snapshot->path_meters.push_back(node.translation());
+  snapshot->best_node = best.node;
   const SlamStatistics& statistics = mapper_.slam().statistics();
   snapshot->scans = statistics.scans;
   snapshot->processed = statistics.processed;

@@ -31,6 +31,10 @@ class LiveMapper {
   // the first Push().
   void SetRecorder(std::function<void(const SensorMessage&)> record) { record_ = std::move(record); }
 
+  // Before the first Push(): continue from a saved map (crash recovery). Publishes it at once,
+  // its version going on from the saved one.
+  Status Resume(const SavedMap& saved);
+
   // Maps what is queued, then stops the thread; Push() after it is ignored.
   void Finish();
   // After Finish(): the map's files, as `richmap map --out-map` writes them.

@@ -30,6 +30,7 @@
 #include "mapping/sensor/sensor_health.h"
 #include "server/http/api.h"
 #include "server/http/http_server.h"
+#include "server/state/state_writer.h"
 
 #ifndef RICHMAP_WEBUI_DIR
 #define RICHMAP_WEBUI_DIR "webui"
@@ -103,6 +104,35 @@ nlohmann::json SourceJson(const std::string& description, const SourceStatus& st
   return j;
 }
 
+// What the simulator keeps in the saved state: where it stood, in which world.
+nlohmann::json SimulatorStateJson(const sim::SimulatorSource& source) {
+  const sim::SimulatorResumePoint p = source.CurrentResumePoint();
+  return {{"world", source.world().name}, {"time_seconds", p.time_seconds},
+          {"x_meters", p.map_from_robot.x_meters}, {"y_meters", p.map_from_robot.y_meters},
+          {"theta_radians", p.map_from_robot.theta_radians}, {"next_waypoint", p.next_waypoint},
+          {"tour_finished", p.tour_finished}};
+}
+
+// The simulator goes on from a saved state of the same world; anything else starts it afresh.
+Status ResumeSimulator(const nlohmann::json& saved, sim::SimulatorSource* source) {
+  if (!saved.is_object()) return Status::Error("the saved state holds no simulator");
+  if (saved.value("world", std::string()) != source->world().name) {
+    return Status::Error("the saved state is of world '" + saved.value("world", std::string()) + "', not '" +
+                         source->world().name + "'");
+  }
+  try {
+    sim::SimulatorResumePoint p;
+    p.time_seconds = saved.at("time_seconds").get<double>();
+    p.map_from_robot = {saved.at("x_meters").get<double>(), saved.at("y_meters").get<double>(),
+                        saved.at("theta_radians").get<double>()};
+    p.next_waypoint = saved.at("next_waypoint").get<std::size_t>();
+    p.tour_finished = saved.at("tour_finished").get<bool>();
+    return source->Resume(p);
+  } catch (const nlohmann::json::exception& e) {
+    return Status::Error(std::string("the saved simulator state is malformed: ") + e.what());
+  }
+}
+
 }  // namespace
 
 int RunServe(const std::vector<std::string>& args) {
@@ -148,6 +178,9 @@ int RunServe(const std::vector<std::string>& args) {
   flags.String("record", "", "record what the mapper receives into this folder (our log format, rotating files, "
                "synced every second): `serve --replay DIR` and `richmap map --log DIR` rebuild the map");
   flags.Double("record-image-rate", 2.0, "with --record: thermal frames and camera pictures kept per second and camera");
+  flags.String("state", "", "keep the map in this folder, saved every --state-interval s (never a half file); started "
+               "again with the same folder, the server resumes the map, its objects and path, and goes on mapping");
+  flags.Double("state-interval", 2.0, "with --state: seconds between saves (0.2-5)");
   flags.String("out-map", "", "at exit, write the map's files here, as `richmap map --out-map` does");
   flags.String("out-trajectory", "", "at exit, write every scan's pose here (t x y theta), as `slam --out-trajectory` does");
   flags.String("tls-cert", "", "PEM certificate chain: serve https and wss on the same port as http (certs/make-dev-cert.sh)");
@@ -410,6 +443,60 @@ int RunServe(const std::vector<std::string>& args) {
     std::cerr << "serve: detecting objects with " << fusion->detector_description << "\n";
   }
 
+  // Crash recovery: resume from the newest saved state that reads, then save as we go.
+  std::unique_ptr<server::StateWriter> state_writer;
+  nlohmann::json resumed_json;
+  if (!flags.GetString("state").empty()) {
+    server::StateWriterOptions state_options;
+    state_options.interval_seconds = flags.GetDouble("state-interval");
+    if (Status s = state_options.Validate(); !s.ok()) {
+      std::cerr << "serve: --" << s.message() << "\n";
+      return 2;
+    }
+    StatusOr<server::StateStore> store = server::StateStore::Open(flags.GetString("state"));
+    if (!store.ok()) {
+      std::cerr << "serve: " << store.status().message() << "\n";
+      return 1;
+    }
+    StatusOr<std::optional<server::LoadedState>> loaded = store->LoadNewest();
+    if (!loaded.ok()) {
+      // Mapping must go on: a new map, said loudly, the unreadable files kept aside.
+      std::cerr << "serve: " << loaded.status().message() << "\nserve: starting a new map (the files are kept as *.refused)\n";
+      resumed_json = {{"path", nullptr}, {"refused", nlohmann::json::array({loaded.status().message()})}};
+    } else if (*loaded) {
+      const server::LoadedState& state = **loaded;
+      for (const std::string& why : state.refused) std::cerr << "serve: refused " << why << "; using the one before\n";
+      // A simulation goes on where it stopped; a map of another world is no map of this one.
+      std::string simulator_note;
+      if (simulator_source != nullptr) {
+        const nlohmann::json saved = state.state.sources.contains("simulator") ? state.state.sources["simulator"] : nlohmann::json();
+        if (Status s = ResumeSimulator(saved, simulator_source); !s.ok()) {
+          std::cerr << "serve: " << state.path << ": " << s.message() << "; give another --state folder\n";
+          return 1;
+        }
+        simulator_note = ", the simulation at t=" + std::to_string(saved.value("time_seconds", 0.0)) + " s";
+      }
+      if (Status s = mapper.Resume(state.state.map); !s.ok()) {
+        std::cerr << "serve: " << state.path << ": " << s.message() << "\n";
+        return 1;
+      }
+      std::cerr << "serve: resumed " << state.path << ": map version " << state.state.map.version << ", "
+                << state.state.map.trajectory.size() << " trajectory nodes, "
+                << state.state.map.instances.size() << " objects, mapped to t=" << state.state.map.stamp_seconds << " s"
+                << simulator_note << "\n";
+      resumed_json = {{"path", state.path}, {"map_version", state.state.map.version},
+                      {"stamp_seconds", state.state.map.stamp_seconds},
+                      {"nodes", state.state.map.trajectory.size()}, {"refused", state.refused}};
+    }
+    auto sources = [simulator_source]() {
+      nlohmann::json j = nlohmann::json::object();
+      if (simulator_source != nullptr) j["simulator"] = SimulatorStateJson(*simulator_source);
+      return j;
+    };
+    state_writer = std::make_unique<server::StateWriter>(std::move(store).value(), [&mapper] { return mapper.Latest(); },
+                                                         sources, state_options);
+  }
+
   server::LiveSources live;
   live.snapshot = [&mapper] { return mapper.Latest(); };
   live.pose_json = [&mapper] {
@@ -458,6 +545,10 @@ int RunServe(const std::vector<std::string>& args) {
       }
       j["path"] = path;
       j["objects"] = server::ObjectsJson(snap->objects);
+      if (state_writer) {
+        j["state"] = state_writer->StatusJson();
+        j["state"]["resumed"] = resumed_json;
+      }
     }
     return j;
   };
@@ -583,6 +674,7 @@ int RunServe(const std::vector<std::string>& args) {
   for (auto& [description, camera_source] : cameras) camera_source->Stop();
   source->Stop();
   mapper.Finish();
+  if (state_writer) state_writer->Stop();  // the last of the map is saved
   recorder.reset();  // what is queued is written and synced
   server.Stop();
   if (!flags.GetString("out-map").empty()) {

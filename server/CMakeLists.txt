@@ -14,12 +14,19 @@ target_link_libraries(richmap_plan PUBLIC richmap_mapping richmap_export nlohman
 add_library(richmap_server_routing STATIC http/api.cpp http/static_files.cpp http/http_types.cpp)
 target_link_libraries(richmap_server_routing PUBLIC richmap_mapping richmap_export richmap_plan nlohmann_json::nlohmann_json)
 
+# Saved state (crash recovery): the format is pure and fuzzed; the store and the writer do files.
+add_library(richmap_state_codec STATIC state/state_codec.cpp)
+target_link_libraries(richmap_state_codec PUBLIC richmap_mapping nlohmann_json::nlohmann_json PRIVATE ZLIB::ZLIB)
+
 add_library(richmap_server_protocol STATIC protocol/client_command_protocol.cpp)
 target_link_libraries(richmap_server_protocol PUBLIC nlohmann_json::nlohmann_json)
 
 if(RICHMAP_FUZZ)
   return()
 endif()
+
+add_library(richmap_state STATIC state/state_store.cpp state/state_writer.cpp)
+target_link_libraries(richmap_state PUBLIC richmap_state_codec richmap_mapping Threads::Threads)
 
 add_library(richmap_server STATIC
   http/http_server.cpp

@@ -83,7 +83,8 @@ richmap_test(server_tests
     server/tls_test.cpp
     server/video_frame_test.cpp
     server/plan_test.cpp
-  LIBS richmap_server richmap_plan OpenSSL::SSL OpenSSL::Crypto)
+    server/state_test.cpp
+  LIBS richmap_server richmap_plan richmap_state richmap_simulator ZLIB::ZLIB OpenSSL::SSL OpenSSL::Crypto)
 
 richmap_test(cli_tests
   SOURCES cli/flags_test.cpp cli/robot_config_test.cpp

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <algorithm>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,6 +30,11 @@ class TourFollower {
   VelocityCommand Command(const Rigid2& pose);
   bool finished() const { return finished_; }
   std::size_t next_waypoint() const { return next_; }
+  // A resumed simulation goes on towards the waypoint it was heading for.
+  void Resume(std::size_t next_waypoint, bool finished) {
+    next_ = waypoints_.empty() ? 0 : std::min(next_waypoint, waypoints_.size() - 1);
+    finished_ = finished || waypoints_.empty();
+  }
 
  private:
   std::vector<Eigen::Vector2d> waypoints_;

@@ -65,6 +65,26 @@ Simulator::Simulator(World world, const SimulatorOptions& options, std::uint64_t
   RefreshScene();
 }
 
+Status Simulator::Resume(const SimulatorResumePoint& point) {
+  // A year of simulated time is beyond any run; the pose must lie in the world's bounds.
+  if (!std::isfinite(point.time_seconds) || point.time_seconds < 0.0 || point.time_seconds > 3.2e7) {
+    return Status::Error("simulator: resume time " + std::to_string(point.time_seconds) + " s is not within a year");
+  }
+  const Rigid2& p = point.map_from_robot;
+  if (!std::isfinite(p.x_meters) || !std::isfinite(p.y_meters) || !std::isfinite(p.theta_radians) ||
+      std::abs(p.x_meters) > 1e4 || std::abs(p.y_meters) > 1e4) {
+    return Status::Error("simulator: resume pose is not a finite pose within 10 km");
+  }
+  now_us_ = static_cast<std::int64_t>(std::llround(point.time_seconds * 1e6));
+  pose_ = {p.x_meters, p.y_meters, NormalizeAngleRadians(p.theta_radians)};
+  tour_.Resume(point.next_waypoint, point.tour_finished);
+  for (Schedule* s : {&laser_schedule_, &odometry_schedule_, &thermal_schedule_, &camera_schedule_}) {
+    s->count = static_cast<std::int64_t>(std::floor(point.time_seconds * s->rate_hz)) + 1;
+  }
+  RefreshScene();
+  return Status::Ok();
+}
+
 void Simulator::RefreshScene() {
   state_ = EvaluateScene(world_, now_seconds());
   geometry_ = std::make_unique<SceneGeometry>(world_, state_);

@@ -38,6 +38,15 @@ struct TrueObject {
   double radius_meters;
 };
 
+// Where a simulation stood, kept with the server's saved state so that a resumed simulation
+// goes on where it stopped, as a real robot would be where it was.
+struct SimulatorResumePoint {
+  double time_seconds = 0.0;
+  Rigid2 map_from_robot;  // the world frame
+  std::size_t next_waypoint = 0;
+  bool tour_finished = false;
+};
+
 class Simulator {
  public:
   // `options` must have passed Validate().
@@ -53,6 +62,12 @@ class Simulator {
   const SimulatorOptions& options() const { return options_; }
   bool tour_finished() const { return tour_.finished(); }
   std::optional<Rigid2> odom_from_robot() const;
+
+  SimulatorResumePoint resume_point() const { return {now_seconds(), pose_, tour_.next_waypoint(), tour_.finished()}; }
+  // Moves the clock and the robot to a saved point (before the first Step): the world's events
+  // stand as at that time, every sensor's next reading is the first due after it. The wheel
+  // odometry starts afresh there, as after a reboot.
+  Status Resume(const SimulatorResumePoint& point);
 
   // Console tele-operation; overrides the tour until the dead-man timeout runs out.
   void SetVelocityCommand(const VelocityCommand& command) { teleop_.Set(command, now_seconds()); }

@@ -11,7 +11,8 @@ Status SimulatorSourceOptions::Validate() const {
 }
 
 SimulatorSource::SimulatorSource(std::unique_ptr<Simulator> simulator, const SimulatorSourceOptions& options)
-    : simulator_(std::move(simulator)), world_(simulator_->world()), options_(options) {}
+    : simulator_(std::move(simulator)), world_(simulator_->world()), options_(options),
+      resume_point_(simulator_->resume_point()) {}
 
 Status SimulatorSource::Start(SensorSink sink) {
   if (Status s = options_.Validate(); !s.ok()) return s;
@@ -46,6 +47,21 @@ SimulatorTruth SimulatorSource::Truth() const {
 void SimulatorSource::SetVelocityCommand(const VelocityCommand& command) {
   std::lock_guard<std::mutex> lock(mutex_);
   pending_command_ = command;
+}
+
+SimulatorResumePoint SimulatorSource::CurrentResumePoint() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return resume_point_;
+}
+
+Status SimulatorSource::Resume(const SimulatorResumePoint& point) {
+  if (thread_.joinable()) return Status::Error("simulator: resume only before it starts");
+  if (Status s = simulator_->Resume(point); !s.ok()) return s;
+  std::lock_guard<std::mutex> lock(mutex_);
+  resume_point_ = simulator_->resume_point();
+  truth_.time_seconds = point.time_seconds;
+  truth_.map_from_robot = simulator_->true_pose();
+  return Status::Ok();
 }
 
 void SimulatorSource::Run(SensorSink sink) {
@@ -85,6 +101,7 @@ void SimulatorSource::Run(SensorSink sink) {
     status_.last_stamp_seconds = simulator_->now_seconds();
     truth_.time_seconds = simulator_->now_seconds();
     truth_.map_from_robot = simulator_->true_pose();
+    resume_point_ = simulator_->resume_point();
     truth_.odom_from_robot = simulator_->odom_from_robot();
     truth_.scans = counts.scans;
     truth_.thermal_frames = counts.thermal_frames;

@@ -40,6 +40,10 @@ class SimulatorSource : public SensorSource {
   SourceStatus CurrentStatus() const override;
 
   SimulatorTruth Truth() const;
+  // Thread-safe: where the simulation stands now.
+  SimulatorResumePoint CurrentResumePoint() const;
+  // Before Start(): go on from a saved point (Simulator::Resume).
+  richmap::Status Resume(const SimulatorResumePoint& point);
   const World& world() const { return world_; }
   // Thread-safe; applied at the simulator's next step.
   void SetVelocityCommand(const VelocityCommand& command);
@@ -55,6 +59,7 @@ class SimulatorSource : public SensorSource {
   mutable std::mutex mutex_;
   SourceStatus status_;
   SimulatorTruth truth_;
+  SimulatorResumePoint resume_point_;
   std::optional<VelocityCommand> pending_command_;
 };
 

@@ -104,6 +104,13 @@ void TrajectoryLayers::Advance(const std::shared_ptr<const TrajectoryNode>& ance
   checkpoint_ = ancestor;
 }
 
+void TrajectoryLayers::Resume(const TemperatureGrid& temperature, const ObjectGrid& objects,
+                              const std::shared_ptr<const TrajectoryNode>& node) {
+  checkpoint_temperature_ = temperature_ = temperature;
+  checkpoint_objects_ = objects_ = objects;
+  checkpoint_ = followed_ = node;
+}
+
 TemperatureGrid BuildTemperatureLayer(const TrajectoryNode* newest, double resolution_meters,
                                       const TemperatureLayerOptions& options) {
   TemperatureGrid grid(resolution_meters);

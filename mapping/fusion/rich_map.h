@@ -28,6 +28,11 @@ class TrajectoryLayers {
   // `ancestor` are never read again.
   void Advance(const std::shared_ptr<const TrajectoryNode>& ancestor);
 
+  // Crash recovery: the saved layers become the checkpoint at `node` (the resumed trajectory's
+  // newest node, an ancestor of every particle), and what is followed from there adds to them.
+  void Resume(const TemperatureGrid& temperature, const ObjectGrid& objects,
+              const std::shared_ptr<const TrajectoryNode>& node);
+
   const TemperatureGrid& temperature() const { return temperature_; }
   const ObjectGrid& objects() const { return objects_; }
   int rebuilds() const { return rebuilds_; }

@@ -291,6 +291,36 @@ std::optional<Rigid2> RichMapper::OdometryAt(double stamp_seconds) const {
   return nearest->odom_from_robot;
 }
 
+void InstanceTracker::Resume(const std::vector<ObjectInstance>& instances, const std::vector<RemovedInstance>& removed) {
+  tracks_.clear();
+  for (const ObjectInstance& instance : instances) {
+    Track track;
+    track.instance = instance;
+    track.seen = options_.confirm_updates;
+    track.confirmed = true;
+    tracks_.push_back(track);
+    next_id_ = std::max(next_id_, instance.id + 1);
+  }
+  confirmed_ = instances;
+  removed_.assign(removed.begin(), removed.end());
+  while (removed_.size() > options_.max_removed_kept) removed_.pop_front();
+  for (const RemovedInstance& gone : removed_) next_id_ = std::max(next_id_, gone.instance.id + 1);
+}
+
+Status RichMapper::Resume(const SavedMap& saved) {
+  if (slam_.statistics().scans > 0 || !waiting_.empty()) return Status::Error("resume: the mapper has already mapped");
+  if (saved.temperature.resolution_meters() != saved.occupancy.resolution_meters() ||
+      saved.objects.resolution_meters() != saved.occupancy.resolution_meters()) {
+    return Status::Error("resume: the saved layers' cells differ in size from the occupancy grid's");
+  }
+  if (Status s = slam_.Resume(saved.occupancy, saved.trajectory, saved.map_from_robot, saved.scans); !s.ok()) return s;
+  layers_.Resume(saved.temperature, saved.objects, best().node);
+  tracker_.Resume(saved.instances, saved.removed);
+  latest_pose_ = best().pose * slam_.latest_node_from_robot();
+  latest_stamp_seconds_ = saved.stamp_seconds;
+  return Status::Ok();
+}
+
 void RichMapper::Process(const LaserScan& scan) {
   NodeReadings readings;
   if (thermal_projector_) {

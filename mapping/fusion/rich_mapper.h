@@ -59,6 +59,10 @@ class InstanceTracker {
   void Update(const std::vector<ObjectInstance>& extracted,
               const std::vector<std::pair<Eigen::Vector2d, ObjectClass>>& flagged_points_in_map, double stamp_seconds);
 
+  // Crash recovery: the saved instances come back confirmed, with their ids; new ones are
+  // numbered after every id saved, removed ones included.
+  void Resume(const std::vector<ObjectInstance>& instances, const std::vector<RemovedInstance>& removed);
+
   // Confirmed instances only.
   const std::vector<ObjectInstance>& instances() const { return confirmed_; }
   const std::deque<RemovedInstance>& removed() const { return removed_; }
@@ -116,6 +120,21 @@ struct InputErrors {
   std::string last_error;
 };
 
+// What a saved map holds (crash recovery, server/state): the best trajectory's map and rich
+// layers, its tracked objects and its path, as the mapper published them.
+struct SavedMap {
+  std::uint64_t version = 0;  // the published map's version
+  double stamp_seconds = 0.0; // the newest scan mapped
+  int scans = 0;
+  Rigid2 map_from_robot;      // the latest pose estimate
+  std::vector<RbpfSlam::SavedNode> trajectory;  // the best particle's, oldest first
+  OccupancyGrid occupancy{0.05};
+  TemperatureGrid temperature{0.05};
+  ObjectGrid objects{0.05};
+  std::vector<ObjectInstance> instances;
+  std::vector<RemovedInstance> removed;  // most recent last
+};
+
 class RichMapper {
  public:
   // `detector` (may be null) runs on camera frames that carry no boxes of their own.
@@ -128,6 +147,9 @@ class RichMapper {
   StatusOr<int> Add(const SensorMessage& message);
   // Releases every waiting scan (end of a log).
   int Flush();
+  // Restarts on a saved map (before the first message): mapping continues from its last pose,
+  // every particle at the saved best one.
+  Status Resume(const SavedMap& saved);
 
   const RbpfSlam& slam() const { return slam_; }
   const Particle& best() const { return slam_.particle(slam_.best_particle()); }

@@ -55,6 +55,12 @@ class TiledGrid {
     return (*slot)[Offset(cell)];
   }
 
+  // A whole tile for writing (allocated, un-shared): how a saved grid is read back.
+  Tile& MutableTile(int tx, int ty) {
+    Mutable({tx * kTileSize, ty * kTileSize});
+    return *tiles_[Index(tx, ty)];
+  }
+
   // Tile range in tile coordinates: [min, min + size).
   Eigen::Vector2i min_tile() const { return {tile_x0_, tile_y0_}; }
   Eigen::Vector2i tile_count() const { return {tiles_x_, tiles_y_}; }

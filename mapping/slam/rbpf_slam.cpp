@@ -184,6 +184,36 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
   return true;
 }
 
+Status RbpfSlam::Resume(const OccupancyGrid& grid, const std::vector<SavedNode>& trajectory,
+                        const Rigid2& latest_map_from_robot, int scans) {
+  if (initialized_) return Status::Error("slam: resume only before the first scan");
+  if (trajectory.empty()) return Status::Error("slam: a saved map without a trajectory cannot be resumed");
+  if (grid.resolution_meters() != options_.resolution_meters) {
+    return Status::Error("slam: the saved map's cells are " + std::to_string(grid.resolution_meters()) +
+                         " m, the filter's " + std::to_string(options_.resolution_meters) + " m");
+  }
+  std::shared_ptr<const TrajectoryNode> node;
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    node = std::make_shared<const TrajectoryNode>(
+        TrajectoryNode{static_cast<int>(i), trajectory[i].stamp_seconds, trajectory[i].pose, nullptr, {}, node});
+  }
+  const double uniform = -std::log(static_cast<double>(particle_count()));
+  for (Particle& p : particles_) p = Particle{trajectory.back().pose, uniform, grid, node};
+  statistics_.last_neff = particle_count();
+  statistics_.scans = scans;
+  statistics_.processed = static_cast<int>(trajectory.size());
+  statistics_.map_megabytes = MapMegabytes();
+  first_position_meters_ = trajectory.front().pose.translation();
+  node_count_ = static_cast<int>(trajectory.size());
+  latest_node_index_ = node_count_ - 1;
+  latest_node_from_robot_ = trajectory.back().pose.inverse() * latest_map_from_robot;
+  last_scan_stamp_seconds_ = trajectory.back().stamp_seconds;
+  released_below_index_ = node_count_;
+  odometry_restarted_ = true;
+  initialized_ = true;
+  return Status::Ok();
+}
+
 Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double seconds_since_last_scan) {
   const int best_index = best_particle();
   const Particle& best = particles_[best_index];
@@ -198,10 +228,13 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
     InsertionOptions insertion = insertion_;
     int nodes = 0;
     for (const TrajectoryNode* n = best.node.get(); n != nullptr && nodes < options_.local_map_nodes; n = n->parent.get(), ++nodes) {
+      if (n->scan == nullptr) break;  // a resumed map's nodes keep no scans
       // Dense scans need not all their beams to draw the walls the match looks for.
       insertion.beam_stride = std::max<int>(1, static_cast<int>(n->scan->beam_count() / 360));
       InsertScan(*n->scan, n->pose, insertion, &local_map_);
     }
+    // Just after a resume no recent reading is kept: the saved map is all there is to match.
+    if (nodes == 0) local_map_ = best.grid;
     field_.levels.clear();
     local_map_particle_ = best_index;
     local_map_node_count_ = node_count_;

@@ -184,6 +184,18 @@ class RbpfSlam {
   // Poses of the best particle's trajectory indexed by node index.
   std::vector<Rigid2> BestTrajectory() const;
 
+  // Restarts the filter on a saved map (crash recovery): every particle takes `grid` and the
+  // saved trajectory (nodes without scans: nothing older is ever replayed) and stands at its
+  // last node with equal weight, the robot at `latest_map_from_robot` (where the last scan,
+  // processed or not, put it); the next odometry pose is taken to continue from there
+  // (RestartOdometry). Only before the first scan; `trajectory` must not be empty.
+  struct SavedNode {
+    double stamp_seconds = 0.0;
+    Rigid2 pose;
+  };
+  Status Resume(const OccupancyGrid& grid, const std::vector<SavedNode>& trajectory, const Rigid2& latest_map_from_robot,
+                int scans);
+
  private:
   void ProcessParticle(int i, const PreparedScan& prepared, const Rigid2& increment,
                        const std::shared_ptr<const LaserScan>& scan,

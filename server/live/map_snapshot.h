@@ -25,6 +25,8 @@ struct MapSnapshot {
   std::vector<RemovedInstance> removed_objects;  // most recent last
   Rigid2 map_from_robot;
   std::vector<Eigen::Vector2d> path_meters;
+  // The best particle's newest trajectory node: the path with its stamps (server/state saves it).
+  std::shared_ptr<const TrajectoryNode> best_node;
   int scans = 0, processed = 0, particles = 0;
   double neff = 0.0;
 };

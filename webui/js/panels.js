@@ -27,6 +27,24 @@ export function showStatus(status) {
     rows.push(['Mapper', `${status.mapper.processed}/${status.mapper.scans} scans, ` +
       `${status.mapper.particles} particles, Neff ${status.mapper.neff.toFixed(1)}, dropped ${status.mapper.dropped}`]);
   }
+  // The saved map (serve --state): a save that fails must be seen, since a crash would then
+  // lose what was mapped since the last good one.
+  const warning = document.getElementById('state-warning');
+  const state = status.state;
+  let warn = '';
+  if (state) {
+    rows.push(['Saved map', state.saves > 0
+      ? `version ${state.saved_version}, ${(state.saved_bytes / 1e6).toFixed(1)} MB, ${state.saves} saves${state.failures ? `, ${state.failures} failed` : ''}`
+      : 'not saved yet']);
+    if (state.failing) warn = `⚠ The map is not being saved: ${state.last_error}. Mapping goes on in memory; a crash now would lose what was mapped since the last save.`;
+    else if (state.resumed && state.resumed.refused && state.resumed.refused.length) {
+      warn = `⚠ Resumed from an older saved map: ${state.resumed.refused.join('; ')}`;
+    }
+  }
+  if (warning) {
+    warning.textContent = warn;
+    warning.hidden = warn === '';
+  }
   for (const [name, s] of Object.entries(status.sensors || {})) {
     rows.push([name, `${s.rate_hz.toFixed(1)} Hz, ${s.messages} msgs${s.rejected ? `, ${s.rejected} rejected` : ''}`]);
   }

@@ -1,5 +1,8 @@
 #include "drivers/simulator/simulator.h"
 
+#include <limits>
+#include <optional>
+
 #include <catch2/catch.hpp>
 
 #include "drivers/replay/carmen_format.h"
@@ -33,6 +36,39 @@ TEST_CASE("The same seed gives the same log, another seed another", "[drivers][s
   CHECK(a.size() > 10000);
   CHECK(a == b);
   CHECK(a != c);
+}
+
+TEST_CASE("A resumed simulation goes on from where it was saved", "[drivers][simulator]") {
+  Simulator first(*LoadBuiltinWorld("warehouse"), LaserAndOdometryOnly(), 1);
+  while (first.now_seconds() < 30.0) first.Step();
+  const SimulatorResumePoint saved = first.resume_point();
+  REQUIRE(saved.next_waypoint > 0);  // on its tour, past the first waypoint
+
+  Simulator second(*LoadBuiltinWorld("warehouse"), LaserAndOdometryOnly(), 2);
+  REQUIRE(second.Resume(saved).ok());
+  CHECK(second.now_seconds() == Approx(saved.time_seconds));
+  CHECK(second.true_pose().x_meters == saved.map_from_robot.x_meters);
+  CHECK(second.resume_point().next_waypoint == saved.next_waypoint);
+  // Every sensor's next reading is the first due after the saved time, and the robot drives on
+  // along its tour as the first one does.
+  std::optional<double> first_scan;
+  while (second.now_seconds() < saved.time_seconds + 5.0) {
+    for (const auto& m : second.Step()) {
+      if (const auto* scan = std::get_if<LaserScan>(&m); scan && !first_scan) first_scan = scan->stamp_seconds;
+    }
+  }
+  while (first.now_seconds() < second.now_seconds()) first.Step();
+  REQUIRE(first_scan);
+  CHECK(*first_scan > saved.time_seconds);
+  CHECK(*first_scan <= saved.time_seconds + 1.0 / 40 + 1e-9);
+  CHECK((second.true_pose().translation() - first.true_pose().translation()).norm() < 0.05);
+
+  SimulatorResumePoint bad = saved;
+  bad.time_seconds = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(second.Resume(bad).ok());
+  bad = saved;
+  bad.map_from_robot.x_meters = 1e300;
+  CHECK_FALSE(second.Resume(bad).ok());
 }
 
 TEST_CASE("Sensors fire at their rates: laser 40 Hz, odometry 50 Hz, thermal 25 Hz, camera 30 Hz",
