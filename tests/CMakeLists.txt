@@ -200,6 +200,12 @@ add_test(NAME "mutated logs through richmap slam and map: none aborts, hangs or 
   COMMAND ${CMAKE_COMMAND} -DRICHMAP=$<TARGET_FILE:richmap> -DTORTURE=$<TARGET_FILE:log_torture>
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/torture -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/torture_logs.cmake)
 set_tests_properties("mutated logs through richmap slam and map: none aborts, hangs or passes 1 GiB" PROPERTIES TIMEOUT 900)
+# Crash recovery end to end: three SIGKILLs at random moments of one run, each restart back
+# within 10 s on a map at most 5 s older than the kill (bench/crash_restart; 20 kills there).
+add_test(NAME "serve --state: killed with SIGKILL at 3 random moments, each restart resumes the map within 10 s, at most 5 s old"
+  COMMAND crash_restart $<TARGET_FILE:richmap> --kills 3 --min-seconds 2 --max-seconds 8 --seed 3)
+set_tests_properties("serve --state: killed with SIGKILL at 3 random moments, each restart resumes the map within 10 s, at most 5 s old"
+  PROPERTIES TIMEOUT 300)
 add_test(NAME "train-detector and detect: bad images, labels, folders and models are named errors; a small model trains and detects"
   COMMAND ${CMAKE_COMMAND} -DRICHMAP=$<TARGET_FILE:richmap> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/detector_bad_input -DSOURCE=${CMAKE_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/detector_bad_input.cmake)
