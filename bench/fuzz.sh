@@ -12,7 +12,7 @@ seconds=${1:?usage: bench/fuzz.sh SECONDS [TARGET ...]}
 shift
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(carmen_line_fuzzer log_pipeline_fuzzer calibration_fuzzer world_fuzzer
-                                     config_fuzzer client_command_fuzzer http_router_fuzzer camera_frame_fuzzer scip2_fuzzer mjpeg_fuzzer)
+                                     config_fuzzer client_command_fuzzer http_router_fuzzer camera_frame_fuzzer scip2_fuzzer mjpeg_fuzzer state_file_fuzzer)
 build=${BUILD_DIR:-build}
 fuzz_dir="$build/fuzz"
 if [ ! -f "$fuzz_dir/build.ninja" ]; then

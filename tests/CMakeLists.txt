@@ -177,7 +177,7 @@ set_tests_properties("richmap slam --strict stops at a malformed line" PROPERTIE
 # every input that once made one fail is replayed.
 if(RICHMAP_FUZZ_BIN)
   foreach(target carmen_line_fuzzer log_pipeline_fuzzer calibration_fuzzer world_fuzzer config_fuzzer
-                 client_command_fuzzer http_router_fuzzer camera_frame_fuzzer scip2_fuzzer mjpeg_fuzzer)
+                 client_command_fuzzer http_router_fuzzer camera_frame_fuzzer scip2_fuzzer mjpeg_fuzzer state_file_fuzzer)
     set(work ${CMAKE_CURRENT_BINARY_DIR}/fuzz-corpus/${target})
     file(MAKE_DIRECTORY ${work})
     add_test(NAME "fuzz smoke: ${target} for 15 s finds nothing"

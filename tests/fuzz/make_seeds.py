@@ -124,4 +124,23 @@ data = "".join(enc(1000 + 50 * i, 3) for i in range(30))
 lines = "".join(data[i:i + 64] + checksum(data[i:i + 64]) + "\n" for i in range(0, len(data), 64))
 scan = "MD0525055401000\n99b\n" + enc(123456, 4) + checksum(enc(123456, 4)) + "\n" + lines + "\n"
 write("scip2_fuzzer", "pp_ack_scan", pp + "MD0525055401000\n00P\n\n" + scan)
+
+# state_file_fuzzer: a first byte of 1 says "wrap the rest as a state body" (the fuzzer makes
+# the header and checksums); the body as server/state/state_codec.h lays it out.
+def state_body(nodes, occupancy_tiles, instances, removed, sources):
+    b = struct.pack("<QdI", 17, 12.5, 300) + struct.pack("<ddd", 1.0, 2.0, 0.5)
+    b += struct.pack("<I", len(nodes)) + b"".join(struct.pack("<dddd", *n) for n in nodes)
+    b += struct.pack("<dI", 0.05, len(occupancy_tiles))
+    for tx, ty in occupancy_tiles:
+        b += struct.pack("<ii", tx, ty) + struct.pack("<HHff", 2, 5, 0.01, -0.01) * 4096
+    b += struct.pack("<dI", 0.05, 0) + struct.pack("<dI", 0.05, 0)  # temperature, objects: no tiles
+    def instance(cls, ident):
+        return struct.pack("<Bdddd", cls, 3.0, 4.0, 0.2, 0.8) + struct.pack("<ii", 6, ident) + struct.pack("<dd", 5.0, 11.0)
+    b += struct.pack("<I", len(instances)) + b"".join(instance(c, i) for c, i in instances)
+    b += struct.pack("<I", len(removed)) + b"".join(instance(c, i) + struct.pack("<d", 12.0) for c, i in removed)
+    text = json.dumps(sources).encode()
+    return b + struct.pack("<I", len(text)) + text
+write("state_file_fuzzer", "no_tiles", b"\x01" + state_body([(1.0, 0, 0, 0), (2.0, 0.3, 0, 0.1)], [], [(1, 1), (2, 2)], [(1, 3)],
+                                                           {"simulator": {"world": "warehouse", "time_seconds": 12.5}}))
+write("state_file_fuzzer", "one_tile", b"\x01" + state_body([(1.0, 0, 0, 0)], [(0, -1)], [], [], {}))
 print("seeds written to", out)
