@@ -86,23 +86,7 @@ void LiveMapper::Run() {
 }
 
 void LiveMapper::Publish() {
-  const Particle& best = mapper_.best();
-  auto snapshot = std::make_shared<server::MapSnapshot>();
-  snapshot->version = ++version_;
-  snapshot->stamp_seconds = mapper_.latest_stamp_seconds();
-  snapshot->occupancy = best.grid;                 // shares tiles; the mapper's next write clones them
-  snapshot->temperature = mapper_.temperature();  // shares tiles, like the occupancy
-  snapshot->object_layer = mapper_.objects();
-  snapshot->objects = mapper_.instances();
-  snapshot->removed_objects.assign(mapper_.removed_instances().begin(), mapper_.removed_instances().end());
-  snapshot->map_from_robot = mapper_.latest_pose();
-  for (const Rigid2& node : mapper_.slam().BestTrajectory()) snapshot->path_meters.push_back(node.translation());
-  snapshot->best_node = best.node;
-  const SlamStatistics& statistics = mapper_.slam().statistics();
-  snapshot->scans = statistics.scans;
-  snapshot->processed = statistics.processed;
-  snapshot->particles = mapper_.slam().particle_count();
-  snapshot->neff = statistics.last_neff;
+  server::SnapshotPtr snapshot = server::SnapshotOf(mapper_, ++version_);
   std::lock_guard<std::mutex> lock(mutex_);
   latest_ = std::move(snapshot);
 }

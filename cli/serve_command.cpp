@@ -236,6 +236,7 @@ int RunServe(const std::vector<std::string>& args) {
   std::unique_ptr<SensorSource> source;
   std::optional<RigCalibration> simulator_calibration;  // a replayed log's comes from --calibration
   sim::SimulatorSource* simulator_source = nullptr;
+  carmen::ReplaySource* replay_source = nullptr;
   std::string source_description;
   bool laser_only = flags.GetBool("no-odometry");
   if (flags.WasGiven("laser") && laser_uri.empty()) {
@@ -273,7 +274,9 @@ int RunServe(const std::vector<std::string>& args) {
       std::cerr << "serve: " << s.message() << "\n";
       return 2;
     }
-    source = std::make_unique<carmen::ReplaySource>(replay);
+    auto owned = std::make_unique<carmen::ReplaySource>(replay);
+    replay_source = owned.get();
+    source = std::move(owned);
     source_description = "replayed log '" + replay.path + "'";
   } else {
     StatusOr<sim::World> world = sim::LoadWorld(flags.GetString("sim"));
@@ -479,6 +482,10 @@ int RunServe(const std::vector<std::string>& args) {
       if (Status s = mapper.Resume(state.state.map); !s.ok()) {
         std::cerr << "serve: " << state.path << ": " << s.message() << "\n";
         return 1;
+      }
+      if (replay_source != nullptr) {
+        replay_source->SkipUntil(state.state.map.stamp_seconds);
+        simulator_note = ", the log replayed from after t=" + std::to_string(state.state.map.stamp_seconds) + " s";
       }
       std::cerr << "serve: resumed " << state.path << ": map version " << state.state.map.version << ", "
                 << state.state.map.trajectory.size() << " trajectory nodes, "

@@ -71,6 +71,7 @@ void ReplaySource::Run(SensorSink sink) {
       }
       if (!next->has_value()) break;
       const double stamp = StampSeconds(**next);
+      if (skip_until_seconds_ && !(stamp > *skip_until_seconds_)) continue;
       const bool unpaceable = !std::isfinite(stamp) || (previous_stamp && (stamp < *previous_stamp ||
                                                                             stamp - *previous_stamp > options_.max_paced_gap_seconds));
       if (!first_stamp || unpaceable) {
@@ -92,6 +93,7 @@ void ReplaySource::Run(SensorSink sink) {
       ++status_.messages_delivered;
       status_.last_stamp_seconds = stamp;
     }
+    skip_until_seconds_.reset();  // a loop's next pass is all new to the map
   } while (options_.loop && !stop_);
   std::lock_guard<std::mutex> lock(mutex_);
   if (status_.state == SourceStatus::State::kRunning) status_.state = SourceStatus::State::kFinished;

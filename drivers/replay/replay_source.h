@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "drivers/replay/carmen_reader.h"
@@ -31,10 +32,15 @@ class ReplaySource : public SensorSource {
   void Stop() override;
   SourceStatus CurrentStatus() const override;
 
+  // Before Start(): a resumed map already holds the log up to this stamp; the first pass
+  // skips what is not later, unpaced (serve --state with --replay).
+  void SkipUntil(double stamp_seconds) { skip_until_seconds_ = stamp_seconds; }
+
  private:
   void Run(SensorSink sink);
 
   ReplayOptions options_;
+  std::optional<double> skip_until_seconds_;
   std::thread thread_;
   std::atomic<bool> stop_{false};
   mutable std::mutex mutex_;

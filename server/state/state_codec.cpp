@@ -23,8 +23,10 @@ class Writer {
   template <typename T>
   void Put(T value) {
     static_assert(std::is_trivially_copyable_v<T>);
-    const auto* p = reinterpret_cast<const std::uint8_t*>(&value);
-    bytes_.insert(bytes_.end(), p, p + sizeof(T));
+    const std::size_t at = bytes_.size();
+    if (bytes_.capacity() < at + sizeof(T)) bytes_.reserve(2 * (at + sizeof(T)));
+    bytes_.resize(at + sizeof(T));
+    std::memcpy(bytes_.data() + at, &value, sizeof(T));
   }
   void PutPose(const Rigid2& p) {
     Put(p.x_meters);

@@ -22,21 +22,7 @@
 namespace richmap::server {
 namespace {
 
-// The snapshot LiveMapper would publish of `mapper`.
-MapSnapshot SnapshotOf(const RichMapper& mapper, std::uint64_t version) {
-  MapSnapshot s;
-  s.version = version;
-  s.stamp_seconds = mapper.latest_stamp_seconds();
-  s.occupancy = mapper.best().grid;
-  s.temperature = mapper.temperature();
-  s.object_layer = mapper.objects();
-  s.objects = mapper.instances();
-  s.removed_objects.assign(mapper.removed_instances().begin(), mapper.removed_instances().end());
-  s.map_from_robot = mapper.latest_pose();
-  s.best_node = mapper.best().node;
-  s.scans = mapper.slam().statistics().scans;
-  return s;
-}
+MapSnapshot Published(const RichMapper& mapper, std::uint64_t version) { return *SnapshotOf(mapper, version); }
 
 RichMapperOptions MapperOptions(const sim::SimulatorOptions& sim_options) {
   RichMapperOptions options;
@@ -101,7 +87,7 @@ std::vector<std::uint8_t> ReadBytes(const std::string& path) {
 
 TEST_CASE("A saved state reads back exactly as it was written", "[server][state]") {
   const Mapped& mapped = SharedMap();
-  const SavedState state = StateOfSnapshot(SnapshotOf(mapped.mapper, 42), {{"simulator", {{"time_seconds", 45.0}}}});
+  const SavedState state = StateOfSnapshot(Published(mapped.mapper, 42), {{"simulator", {{"time_seconds", 45.0}}}});
   REQUIRE(state.map.trajectory.size() == static_cast<std::size_t>(mapped.mapper.slam().statistics().processed));
   REQUIRE(state.map.occupancy.allocated_tiles() > 10);
   REQUIRE(state.map.temperature.allocated_tiles() > 0);
@@ -234,7 +220,7 @@ TEST_CASE("A save that cannot be written leaves what is saved and says why", "[s
   // The writer reports it for the console, and mapping is not its business: it only fails.
   std::filesystem::create_directory(dir.File("state/.state.tmp"));
   const Mapped& mapped = SharedMap();
-  auto snapshot = std::make_shared<const MapSnapshot>(SnapshotOf(mapped.mapper, 9));
+  auto snapshot = std::make_shared<const MapSnapshot>(Published(mapped.mapper, 9));
   StateWriterOptions options;
   options.interval_seconds = 5.0;
   StateWriter writer(std::move(store).value(), [snapshot] { return snapshot; }, nullptr, options);
@@ -252,7 +238,7 @@ TEST_CASE("The writer saves the snapshot it is given, and only once while it doe
   StatusOr<StateStore> store = StateStore::Open(dir.File("state"));
   REQUIRE(store.ok());
   const Mapped& mapped = SharedMap();
-  auto snapshot = std::make_shared<const MapSnapshot>(SnapshotOf(mapped.mapper, 5));
+  auto snapshot = std::make_shared<const MapSnapshot>(Published(mapped.mapper, 5));
   StateWriterOptions options;
   options.interval_seconds = 5.0;
   StateWriter writer(std::move(store).value(), [snapshot] { return snapshot; },
@@ -284,7 +270,7 @@ TEST_CASE("A mapper resumed from a saved map goes on mapping where it stood", "[
       if (resumed) REQUIRE(resumed->Add(m).ok());
     }
     if (!resumed && simulator.now_seconds() >= 45.0) {
-      StatusOr<SavedState> saved = DecodeState(EncodeState(StateOfSnapshot(SnapshotOf(original, 1), {})), "s.rms");
+      StatusOr<SavedState> saved = DecodeState(EncodeState(StateOfSnapshot(Published(original, 1), {})), "s.rms");
       INFO(saved.status().message());
       REQUIRE(saved.ok());
       resumed.emplace(MapperOptions(sim_options));

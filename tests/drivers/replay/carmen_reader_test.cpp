@@ -121,6 +121,22 @@ TEST_CASE("ReplaySource delivers every message of a log as fast as possible, the
   CHECK(stamps == std::vector<double>{1.0, 1.1, 1.2, 1.3});
   CHECK(source.CurrentStatus().messages_delivered == 4);
 
+  // A resumed map holds the log up to its stamp: the replay goes on after it.
+  ReplaySource resumed(options);
+  resumed.SkipUntil(1.1);
+  std::vector<double> after;
+  REQUIRE(resumed.Start([&](SensorMessage m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    after.push_back(StampSeconds(m));
+    done.notify_all();
+  }).ok());
+  {
+    std::unique_lock<std::mutex> lock(mutex);
+    done.wait(lock, [&] { return resumed.CurrentStatus().state == SourceStatus::State::kFinished || after.size() >= 2; });
+  }
+  resumed.Stop();
+  CHECK(after == std::vector<double>{1.2, 1.3});
+
   ReplayOptions missing;
   missing.path = dir.File("missing.log");
   ReplaySource bad(missing);
