@@ -1,5 +1,5 @@
 # cli/: the `richmap` executable. The only place that wires drivers, mapping and server.
-add_library(richmap_cli_flags STATIC flags.cpp robot_config.cpp)
+add_library(richmap_cli_flags STATIC flags.cpp robot_config.cpp slam_config.cpp)
 target_link_libraries(richmap_cli_flags PUBLIC richmap_mapping nlohmann_json::nlohmann_json)
 
 add_executable(richmap main.cpp serve_command.cpp sim_command.cpp eval_command.cpp slam_command.cpp map_command.cpp fusion_flags.cpp live_mapper.cpp

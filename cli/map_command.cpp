@@ -17,6 +17,7 @@
 #include "cli/map_output.h"
 #include "mapping/grid/hot_zones.h"
 #include "cli/peak_memory.h"
+#include "cli/slam_config.h"
 #include "drivers/replay/carmen_reader.h"
 #include "mapping/fusion/rich_mapper.h"
 #include "runtime/thread_pool.h"
@@ -45,12 +46,21 @@ int RunMap(const std::vector<std::string>& args) {
   AddFusionFlags(&flags);
   flags.Double("fov-degrees", 180.0, "field of view of FLASER/RLASER scans");
   flags.Bool("strict", "stop at the first malformed log line instead of skipping it");
+  AddSlamConfigFlag(&flags);
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
 
   RichMapperOptions options;
-  options.slam.particles = static_cast<int>(flags.GetInt("particles"));
-  options.slam.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
-  options.slam.use_odometry = !flags.GetBool("no-odometry");
+  StatusOr<SlamOptions> slam = SlamOptionsFromFlags(
+      flags, SlamOptions{}, {"particles", "seed", "no-odometry"}, [&](const std::string& name, SlamOptions* o) {
+        if (name == "particles") o->particles = static_cast<int>(flags.GetInt("particles"));
+        if (name == "seed") o->seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
+        if (name == "no-odometry") o->use_odometry = !flags.GetBool("no-odometry");
+      });
+  if (!slam.ok()) {
+    std::cerr << "map: " << slam.status().message() << "\n";
+    return 2;
+  }
+  options.slam = *slam;
   // A folder `serve --record` wrote carries its rig's calibration.
   std::optional<RigCalibration> recorded_calibration;
   if (const std::string recorded = flags.GetString("log") + "/calibration.yaml";

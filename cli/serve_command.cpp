@@ -18,6 +18,7 @@
 #include "cli/fusion_flags.h"
 #include "cli/flags.h"
 #include "cli/robot_config.h"
+#include "cli/slam_config.h"
 #include "cli/stop_signals.h"
 #include "drivers/camera/v4l2_session.h"
 #include "drivers/device/device_source.h"
@@ -169,6 +170,7 @@ int RunServe(const std::vector<std::string>& args) {
   flags.Int("port", 8080, "TCP port (0 = any free port)");
   flags.String("webui", RICHMAP_WEBUI_DIR, "folder of the console's static files");
   flags.Int("particles", 30, "SLAM particles");
+  AddSlamConfigFlag(&flags);
   flags.Double("tile-rate", 5.0, "map tile updates per second to each viewer (coalesced)");
   flags.Double("thermal-min", 0.0, "thermal feed palette: C at the cold end");
   flags.Double("thermal-max", 150.0, "thermal feed palette: C at the hot end");
@@ -385,13 +387,17 @@ int RunServe(const std::vector<std::string>& args) {
   if (access.commander_token.empty()) {
     if (const char* env = std::getenv("RICHMAP_COMMANDER_TOKEN")) access.commander_token = env;
   }
-  SlamOptions slam_options;
-  slam_options.particles = static_cast<int>(flags.GetInt("particles"));
-  slam_options.use_odometry = !laser_only;
-  if (Status s = slam_options.Validate(); !s.ok()) {
-    std::cerr << "serve: " << s.message() << "\n";
+  // A source without odometry (a laser alone) always maps with the laser-only prior.
+  StatusOr<SlamOptions> configured = SlamOptionsFromFlags(
+      flags, SlamOptions{}, {"particles"}, [&](const std::string&, SlamOptions* o) {
+        o->particles = static_cast<int>(flags.GetInt("particles"));
+      });
+  if (!configured.ok()) {
+    std::cerr << "serve: " << configured.status().message() << "\n";
     return 2;
   }
+  SlamOptions slam_options = *configured;
+  if (laser_only) slam_options.use_odometry = false;
   const float thermal_min = static_cast<float>(flags.GetDouble("thermal-min"));
   const float thermal_max = static_cast<float>(flags.GetDouble("thermal-max"));
   if (!(thermal_max > thermal_min)) {

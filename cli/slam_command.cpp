@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/file_text.h"
 #include "cli/flags.h"
+#include "cli/slam_config.h"
 #include "cli/peak_memory.h"
 #include "mapping/evaluation/trajectory_metrics.h"
 #include "drivers/replay/carmen_reader.h"
@@ -65,7 +66,7 @@ int RunSlam(const std::vector<std::string>& args) {
               "with or without odometry. Writes the best particle's final trajectory — one pose per scan of the\n"
               "log, processed or not, and one per ODOM stamp when the log has odometry — and its map as\n"
               "PGM + YAML (ROS map_server) and PNG.");
-  flags.String("log", "", "CARMEN log (plain or .gz)", /*required=*/true);
+  flags.String("log", "", "CARMEN log (plain or .gz); required but with --print-slam-config");
   flags.Bool("no-odometry", "ignore odometry: a correlative scan-to-map search gives the motion prior");
   flags.Int("particles", 30, "number of particles");
   flags.Int("seed", 1, "random seed");
@@ -77,14 +78,27 @@ int RunSlam(const std::vector<std::string>& args) {
   flags.String("out-map", "", "write PREFIX.pgm, PREFIX.yaml, PREFIX.png");
   flags.String("plot", "", "write a PNG of the trajectory (blue) over the map");
   flags.String("reference", "", "with --plot: a reference trajectory (t x y theta) drawn in red, SE(2)-aligned");
+  AddSlamConfigFlag(&flags);
+  flags.Bool("print-slam-config", "print every SLAM option (with --slam-config and the flags applied) as JSON and exit");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
-  SlamOptions options;
-  options.particles = static_cast<int>(flags.GetInt("particles"));
-  options.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
-  options.use_odometry = !flags.GetBool("no-odometry");
-  options.max_usable_range_meters = flags.GetDouble("max-range");
-  if (Status s = options.Validate(); !s.ok()) {
-    std::cerr << "slam: " << s.message() << "\n";
+  StatusOr<SlamOptions> configured = SlamOptionsFromFlags(
+      flags, SlamOptions{}, {"particles", "seed", "no-odometry", "max-range"}, [&](const std::string& name, SlamOptions* o) {
+        if (name == "particles") o->particles = static_cast<int>(flags.GetInt("particles"));
+        if (name == "seed") o->seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
+        if (name == "no-odometry") o->use_odometry = !flags.GetBool("no-odometry");
+        if (name == "max-range") o->max_usable_range_meters = flags.GetDouble("max-range");
+      });
+  if (!configured.ok()) {
+    std::cerr << "slam: " << configured.status().message() << "\n";
+    return 2;
+  }
+  SlamOptions options = *configured;
+  if (flags.GetBool("print-slam-config")) {
+    std::cout << SlamConfigJson(options).dump(2) << "\n";
+    return 0;
+  }
+  if (flags.GetString("log").empty()) {
+    std::cerr << "slam: --log is required\n";
     return 2;
   }
   carmen::ReaderOptions reader_options;

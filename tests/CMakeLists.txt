@@ -87,7 +87,7 @@ richmap_test(server_tests
   LIBS richmap_server richmap_plan richmap_state richmap_simulator ZLIB::ZLIB OpenSSL::SSL OpenSSL::Crypto)
 
 richmap_test(cli_tests
-  SOURCES cli/flags_test.cpp cli/robot_config_test.cpp
+  SOURCES cli/flags_test.cpp cli/robot_config_test.cpp cli/slam_config_test.cpp
   LIBS richmap_cli_flags)
 
 # The executable's own contract: help exits 0, a bad flag exits non-zero naming it.

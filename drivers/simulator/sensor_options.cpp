@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "runtime/json_binder.h"
+
 namespace richmap::sim {
 namespace {
 
@@ -20,83 +22,35 @@ Status CheckMounting(const Mounting& m, const std::string& key) {
   return Status::Ok();
 }
 
-// Copies JSON fields into typed members, rejecting unknown keys and wrong types.
-class Binder {
- public:
-  Binder(const json& object, std::string path, Status* status)
-      : object_(object), path_(std::move(path)), status_(status) {
-    if (!object_.is_object()) Fail("expected an object");
+void BindMounting(JsonBinder& parent, Mounting* m) {
+  if (!parent.Has("mounting")) {
+    parent.Child("mounting");  // named, so not unknown
+    return;
   }
-  ~Binder() {
-    if (!status_->ok() || !object_.is_object()) return;
-    for (auto it = object_.begin(); it != object_.end(); ++it) {
-      if (!known_.count(it.key())) {
-        *status_ = Status::Error(path_ + "." + it.key() + ": unknown key");
-        return;
-      }
-    }
-  }
-  template <typename T>
-  void Bind(const char* key, T* value) {
-    known_.insert(key);
-    if (!status_->ok() || !object_.is_object()) return;
-    auto it = object_.find(key);
-    if (it == object_.end()) return;
-    if constexpr (std::is_same_v<T, bool>) {
-      if (!it->is_boolean()) return Fail(std::string(key) + ": expected true or false");
-    } else if constexpr (std::is_same_v<T, std::string>) {
-      if (!it->is_string()) return Fail(std::string(key) + ": expected a string");
-    } else if constexpr (std::is_integral_v<T>) {
-      if (!it->is_number_integer()) return Fail(std::string(key) + ": expected an integer");
-    } else {
-      if (!it->is_number()) return Fail(std::string(key) + ": expected a number");
-    }
-    *value = it->get<T>();
-  }
-  void BindMounting(Mounting* m) {
-    known_.insert("mounting");
-    if (!status_->ok() || !object_.is_object() || !object_.contains("mounting")) return;
-    Binder b(object_["mounting"], path_ + ".mounting", status_);
-    b.Bind("x_meters", &m->x_meters);
-    b.Bind("y_meters", &m->y_meters);
-    b.Bind("z_meters", &m->z_meters);
-    double roll = m->roll_radians * 180.0 / M_PI, pitch = m->pitch_radians * 180.0 / M_PI,
-           yaw = m->yaw_radians * 180.0 / M_PI;
-    b.Bind("roll_degrees", &roll);
-    b.Bind("pitch_degrees", &pitch);
-    b.Bind("yaw_degrees", &yaw);
-    m->roll_radians = roll * M_PI / 180.0;
-    m->pitch_radians = pitch * M_PI / 180.0;
-    m->yaw_radians = yaw * M_PI / 180.0;
-  }
-  void BindIntrinsics(CameraIntrinsics* k) {
-    known_.insert("intrinsics");
-    if (!status_->ok() || !object_.is_object() || !object_.contains("intrinsics")) return;
-    Binder b(object_["intrinsics"], path_ + ".intrinsics", status_);
-    b.Bind("width", &k->width);
-    b.Bind("height", &k->height);
-    for (auto [key, v] : {std::pair{"fx", &k->fx}, {"fy", &k->fy}, {"cx", &k->cx}, {"cy", &k->cy},
-                          {"k1", &k->k1}, {"k2", &k->k2}, {"k3", &k->k3}, {"p1", &k->p1},
-                          {"p2", &k->p2}}) {
-      b.Bind(key, v);
-    }
-  }
-  Binder Child(const char* key) {
-    known_.insert(key);
-    static const json kEmpty = json::object();
-    if (object_.is_object() && object_.contains(key)) return Binder(object_[key], path_ + "." + key, status_);
-    return Binder(kEmpty, path_ + "." + key, status_);
-  }
+  JsonBinder b = parent.Child("mounting");
+  b.Bind("x_meters", &m->x_meters);
+  b.Bind("y_meters", &m->y_meters);
+  b.Bind("z_meters", &m->z_meters);
+  double roll = m->roll_radians * 180.0 / M_PI, pitch = m->pitch_radians * 180.0 / M_PI,
+         yaw = m->yaw_radians * 180.0 / M_PI;
+  b.Bind("roll_degrees", &roll);
+  b.Bind("pitch_degrees", &pitch);
+  b.Bind("yaw_degrees", &yaw);
+  m->roll_radians = roll * M_PI / 180.0;
+  m->pitch_radians = pitch * M_PI / 180.0;
+  m->yaw_radians = yaw * M_PI / 180.0;
+}
 
- private:
-  void Fail(const std::string& what) {
-    if (status_->ok()) *status_ = Status::Error(path_ + ": " + what);
+void BindIntrinsics(JsonBinder& parent, CameraIntrinsics* k) {
+  JsonBinder b = parent.Child("intrinsics");
+  b.Bind("width", &k->width);
+  b.Bind("height", &k->height);
+  for (auto [key, v] : {std::pair{"fx", &k->fx}, {"fy", &k->fy}, {"cx", &k->cx}, {"cy", &k->cy},
+                        {"k1", &k->k1}, {"k2", &k->k2}, {"k3", &k->k3}, {"p1", &k->p1},
+                        {"p2", &k->p2}}) {
+    b.Bind(key, v);
   }
-  const json& object_;
-  std::string path_;
-  Status* status_;
-  std::set<std::string> known_;
-};
+}
 
 }  // namespace
 
@@ -158,15 +112,15 @@ StatusOr<SimulatorOptions> ParseSimulatorOptionsJson(const std::string& json_tex
   SimulatorOptions o;
   Status status;
   {
-    Binder top(root, "simulator", &status);
+    JsonBinder top(root, "simulator", &status);
     top.Bind("physics_step_seconds", &o.physics_step_seconds);
     top.Bind("teleop_timeout_seconds", &o.teleop_timeout_seconds);
     top.Bind("robot_radius_meters", &o.robot_radius_meters);
     {
-      Binder b = top.Child("laser");
+      JsonBinder b = top.Child("laser");
       b.Bind("enabled", &o.laser.enabled);
       b.Bind("name", &o.laser.name);
-      b.BindMounting(&o.laser.mounting);
+      BindMounting(b, &o.laser.mounting);
       b.Bind("beam_count", &o.laser.beam_count);
       b.Bind("field_of_view_degrees", &o.laser.field_of_view_degrees);
       b.Bind("min_range_meters", &o.laser.min_range_meters);
@@ -175,26 +129,26 @@ StatusOr<SimulatorOptions> ParseSimulatorOptionsJson(const std::string& json_tex
       b.Bind("range_noise_stddev_meters", &o.laser.range_noise_stddev_meters);
     }
     {
-      Binder b = top.Child("thermal");
+      JsonBinder b = top.Child("thermal");
       b.Bind("enabled", &o.thermal.enabled);
       b.Bind("name", &o.thermal.name);
-      b.BindMounting(&o.thermal.mounting);
-      b.BindIntrinsics(&o.thermal.intrinsics);
+      BindMounting(b, &o.thermal.mounting);
+      BindIntrinsics(b, &o.thermal.intrinsics);
       b.Bind("rate_hz", &o.thermal.rate_hz);
       b.Bind("noise_stddev_celsius", &o.thermal.noise_stddev_celsius);
     }
     {
-      Binder b = top.Child("camera");
+      JsonBinder b = top.Child("camera");
       b.Bind("enabled", &o.camera.enabled);
       b.Bind("name", &o.camera.name);
-      b.BindMounting(&o.camera.mounting);
-      b.BindIntrinsics(&o.camera.intrinsics);
+      BindMounting(b, &o.camera.mounting);
+      BindIntrinsics(b, &o.camera.intrinsics);
       b.Bind("rate_hz", &o.camera.rate_hz);
       b.Bind("jpeg_quality", &o.camera.jpeg_quality);
       b.Bind("ground_truth_detections", &o.camera.ground_truth_detections);
     }
     {
-      Binder b = top.Child("odometry");
+      JsonBinder b = top.Child("odometry");
       b.Bind("enabled", &o.odometry.enabled);
       b.Bind("rate_hz", &o.odometry.rate_hz);
       b.Bind("distance_scale_error", &o.odometry.distance_scale_error);
