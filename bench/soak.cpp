@@ -1,14 +1,15 @@
 // Soak on loopback: `richmap serve --sim warehouse` for an hour with 50 viewers — most read
 // everything, some read slowly, some drop and reconnect every half minute — while every
-// viewer keeps one control request in flight (a command the server must answer). Each minute
-// it samples the server's resident memory and CPU, the mapper's progress and queue, and the
+// viewer keeps one control request in flight (a command the server must answer); with
+// --state DIR the server also saves its map there every 2 s, as on the robot. Each minute it
+// samples the server's resident memory (the median of a reading every 5 s) and CPU, the mapper's progress and queue, and the
 // viewers' largest backlogs from /api/v1/status; at the end it judges the run:
 //   - RSS growth after the first 10 minutes < 5 % (no leak, no queue that grows with time):
 //     the peaks of minutes 10-20 and of the last ten, and the trend of the samples after 10;
 //   - no control message lost: every request a live connection sent was answered;
 //   - the mapper never stalled: it processed scans in every minute, and its queue stayed short.
 // Usage: soak RICHMAP_BINARY [--seconds 3600] [--viewers 50] [--sample-seconds 60]
-//             [--out-csv soak.csv] [--out-svg soak.svg]
+//             [--out-csv soak.csv] [--out-svg soak.svg] [--state DIR]
 // Prints a line per sample, the verdict, and "N passed, N failed" over the three checks.
 
 #include <signal.h>
@@ -171,7 +172,8 @@ class Viewer : public std::enable_shared_from_this<Viewer> {
 
 
 struct Sample {
-  double minutes, rss_mb, cpu_percent;
+  double minutes, rss_mb, cpu_percent;  // rss_mb: the median of the minute's probes
+  double rss_max_mb;
   int processed, scans, viewers;
   std::uint64_t dropped, queue_depth, control_backlog, dirty_tiles, behind_bytes;
   std::uint64_t requests, answers;
@@ -227,9 +229,9 @@ int main(int argc, char** argv) {
     std::cerr << "usage: soak RICHMAP_BINARY [--seconds 3600] [--viewers 50] [--sample-seconds 60] [--out-csv F] [--out-svg F]\n";
     return 2;
   }
-  double seconds = 3600, sample_seconds = 60;
+  double seconds = 3600, sample_seconds = 60, probe_seconds = 5;
   int viewers = 50;
-  std::string csv_path = "soak.csv", svg_path = "soak.svg";
+  std::string csv_path = "soak.csv", svg_path = "soak.svg", state_dir;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--seconds") seconds = std::atof(value.c_str());
@@ -237,13 +239,16 @@ int main(int argc, char** argv) {
     else if (flag == "--sample-seconds") sample_seconds = std::atof(value.c_str());
     else if (flag == "--out-csv") csv_path = value;
     else if (flag == "--out-svg") svg_path = value;
+    else if (flag == "--state") state_dir = value;
     else {
       std::cerr << "soak: unknown flag " << flag << "\n";
       return 2;
     }
   }
 
-  const std::optional<richmap::bench::StartedServer> started = richmap::bench::StartSimulatedServer(argv[1]);
+  std::vector<std::string> source = {"--sim", "warehouse"};
+  if (!state_dir.empty()) source.insert(source.end(), {"--state", state_dir});
+  const std::optional<richmap::bench::StartedServer> started = richmap::bench::StartSimulatedServer(argv[1], source);
   if (!started) return 1;
   const pid_t pid = started->pid;
   const int port = started->port;
@@ -269,14 +274,25 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   double last_cpu = richmap::bench::ProcessUsage(pid).first, last_wall = 0;
   for (double t = sample_seconds; t <= seconds + 1e-9; t += sample_seconds) {
+    // RSS swings by tens of MB within a minute (a resampling un-shares every particle's tiles
+    // near the robot, a layer rebuild clones the temperature tiles): one reading a minute
+    // measures where in a swing it fell. The minute's level is the median of a reading every
+    // probe_seconds; its highest is kept beside it.
     // A benchmark paces itself by the clock; no test waits like this.
-    std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(t)));
+    std::vector<double> probes;
+    for (double p = t - sample_seconds + probe_seconds; p <= t + 1e-9; p += probe_seconds) {
+      std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(p)));
+      probes.push_back(richmap::bench::ProcessUsage(pid).second);
+    }
+    std::sort(probes.begin(), probes.end());
+    const double rss = probes.empty() ? richmap::bench::ProcessUsage(pid).second : probes[probes.size() / 2];
+    const double rss_max = probes.empty() ? rss : probes.back();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const auto [cpu, rss] = richmap::bench::ProcessUsage(pid);
+    const double cpu = richmap::bench::ProcessUsage(pid).first;
     const nlohmann::json status = nlohmann::json::parse(richmap::bench::HttpGet(port, "/api/v1/status"), nullptr, false);
     const nlohmann::json mapper = status.is_object() ? status.value("mapper", nlohmann::json::object()) : nlohmann::json::object();
     const nlohmann::json server = status.is_object() ? status.value("server", nlohmann::json::object()) : nlohmann::json::object();
-    Sample s{wall / 60.0, rss, 100.0 * (cpu - last_cpu) / std::max(1e-9, wall - last_wall),
+    Sample s{wall / 60.0, rss, 100.0 * (cpu - last_cpu) / std::max(1e-9, wall - last_wall), rss_max,
              mapper.value("processed", 0), mapper.value("scans", 0), server.value("viewers", 0),
              mapper.value("dropped", std::uint64_t{0}), mapper.value("queue_depth", std::uint64_t{0}),
              server.value("max_control_backlog", std::uint64_t{0}), server.value("max_dirty_tiles", std::uint64_t{0}),
@@ -300,9 +316,9 @@ int main(int argc, char** argv) {
   waitpid(pid, &exit_status, 0);
 
   std::ofstream csv(csv_path);
-  csv << "minutes,rss_mb,cpu_percent,processed,scans,mapper_queue,mapper_dropped,viewers,max_control_backlog,max_dirty_tiles,max_behind_bytes,requests,answers\n";
+  csv << "minutes,rss_mb,rss_max_mb,cpu_percent,processed,scans,mapper_queue,mapper_dropped,viewers,max_control_backlog,max_dirty_tiles,max_behind_bytes,requests,answers\n";
   for (const Sample& s : samples) {
-    csv << s.minutes << "," << s.rss_mb << "," << s.cpu_percent << "," << s.processed << "," << s.scans << "," << s.queue_depth
+    csv << s.minutes << "," << s.rss_mb << "," << s.rss_max_mb << "," << s.cpu_percent << "," << s.processed << "," << s.scans << "," << s.queue_depth
         << "," << s.dropped << "," << s.viewers << "," << s.control_backlog << "," << s.dirty_tiles << "," << s.behind_bytes
         << "," << s.requests << "," << s.answers << "\n";
   }
