@@ -58,6 +58,85 @@ Status WriteTrajectoryPlot(const GridImage& image, const std::vector<StampedPose
   return server::WritePng(path, plot.cols, plot.rows, 3, plot.data);
 }
 
+// The particle set's diversity after each processed scan (issue: loop closure): a filter that
+// resamples at most steps and keeps few distinct ancestors closes whichever loop luck picks.
+struct DiversitySample {
+  double stamp_seconds;
+  double neff;  // before this step's resampling
+  bool resampled;
+  int distinct_10, distinct_50, distinct_200;  // distinct ancestors that many readings back
+};
+
+std::string DiversitySummary(const std::vector<DiversitySample>& d, int particles) {
+  if (d.empty()) return "no processed scans";
+  int resampled = 0;
+  double neff_sum = 0, neff_min = 1e9;
+  std::vector<int> at10, at50;
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const DiversitySample& s = d[i];
+    resampled += s.resampled;
+    neff_sum += s.neff;
+    neff_min = std::min(neff_min, s.neff);
+    if (i >= 10) at10.push_back(s.distinct_10);  // once there is a reading that far back
+    if (i >= 50) at50.push_back(s.distinct_50);
+  }
+  if (at10.empty()) at10.push_back(particles);
+  if (at50.empty()) at50.push_back(particles);
+  std::sort(at10.begin(), at10.end());
+  std::sort(at50.begin(), at50.end());
+  char line[300];
+  std::snprintf(line, sizeof(line),
+                "resampled at %d of %zu processed scans (%.0f %%); Neff mean %.1f, min %.1f of %d; distinct ancestors "
+                "10 readings back: median %d, max %d; 50 back: median %d, max %d",
+                resampled, d.size(), 100.0 * resampled / d.size(), neff_sum / d.size(), neff_min, particles,
+                at10[at10.size() / 2], at10.back(), at50[at50.size() / 2], at50.back());
+  return line;
+}
+
+Status WriteDiversityCsv(const std::vector<DiversitySample>& d, const std::string& path) {
+  std::ofstream out(path);
+  out << "processed,stamp_seconds,neff,resampled,distinct_ancestors_10,distinct_ancestors_50,distinct_ancestors_200\n";
+  char line[200];
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    std::snprintf(line, sizeof(line), "%zu,%.6f,%.3f,%d,%d,%d,%d\n", i + 1, d[i].stamp_seconds, d[i].neff,
+                  d[i].resampled ? 1 : 0, d[i].distinct_10, d[i].distinct_50, d[i].distinct_200);
+    out << line;
+  }
+  if (!out) return Status::Error("cannot write " + path);
+  return Status::Ok();
+}
+
+// Neff / N (blue) and distinct ancestors 50 readings back / N (orange) against the processed
+// scan's number; resamplings as ticks along the bottom.
+Status WriteDiversitySvg(const std::vector<DiversitySample>& d, int particles, const std::string& path) {
+  const double w = 900, h = 300, left = 50, right = 20, top = 20, bottom = 40;
+  const double n = std::max<double>(1.0, static_cast<double>(d.size()));
+  auto x = [&](std::size_t i) { return left + (w - left - right) * static_cast<double>(i) / n; };
+  auto y = [&](double fraction) { return top + (h - top - bottom) * (1.0 - std::clamp(fraction, 0.0, 1.0)); };
+  std::ofstream out(path);
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for (double f : {0.0, 0.5, 1.0}) {
+    out << "<line x1=\"" << left << "\" x2=\"" << w - right << "\" y1=\"" << y(f) << "\" y2=\"" << y(f)
+        << "\" stroke=\"#ccc\"/><text x=\"" << left - 6 << "\" y=\"" << y(f) + 4 << "\" text-anchor=\"end\">" << f << "</text>\n";
+  }
+  auto polyline = [&](const char* colour, auto value) {
+    out << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1\" points=\"";
+    for (std::size_t i = 0; i < d.size(); ++i) out << x(i) << "," << y(value(d[i]) / particles) << " ";
+    out << "\"/>\n";
+  };
+  polyline("#1f77b4", [](const DiversitySample& s) { return s.neff; });
+  polyline("#ff7f0e", [](const DiversitySample& s) { return static_cast<double>(s.distinct_50); });
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    if (d[i].resampled) out << "<line x1=\"" << x(i) << "\" x2=\"" << x(i) << "\" y1=\"" << h - bottom + 4 << "\" y2=\"" << h - bottom + 10 << "\" stroke=\"#d62728\"/>";
+  }
+  out << "\n<text x=\"" << left << "\" y=\"" << h - 8 << "\">processed scans 1-" << d.size()
+      << ": Neff / N (blue), distinct ancestors 50 readings back / N (orange), resamplings (red ticks); N = " << particles
+      << "</text>\n</svg>\n";
+  if (!out) return Status::Error("cannot write " + path);
+  return Status::Ok();
+}
+
 }  // namespace
 
 int RunSlam(const std::vector<std::string>& args) {
@@ -78,6 +157,9 @@ int RunSlam(const std::vector<std::string>& args) {
   flags.String("out-map", "", "write PREFIX.pgm, PREFIX.yaml, PREFIX.png");
   flags.String("plot", "", "write a PNG of the trajectory (blue) over the map");
   flags.String("reference", "", "with --plot: a reference trajectory (t x y theta) drawn in red, SE(2)-aligned");
+  flags.String("out-diversity", "", "write, per processed scan, Neff, whether it resampled and the distinct ancestors "
+               "10, 50 and 200 readings back (CSV)");
+  flags.String("plot-diversity", "", "write an SVG of Neff / N and the distinct ancestors 50 readings back / N per processed scan");
   AddSlamConfigFlag(&flags);
   flags.Bool("print-slam-config", "print every SLAM option (with --slam-config and the flags applied) as JSON and exit");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
@@ -128,6 +210,8 @@ int RunSlam(const std::vector<std::string>& args) {
   InputGate gate;
   std::uint64_t refused_printed = 0;
   bool odometry_restarted = false;  // until the next processed scan, ODOM poses have no node to hang on
+  std::vector<DiversitySample> diversity;  // one per processed scan
+  int resamples_seen = 0;
   for (std::size_t index = 0; index < log->messages.size(); ++index) {
     const SensorMessage& m = log->messages[index];
     if (!options.use_odometry && std::holds_alternative<Odometry>(m)) continue;
@@ -170,7 +254,13 @@ int RunSlam(const std::vector<std::string>& args) {
       }
       continue;
     }
-    if (*processed) odometry_restarted = false;
+    if (*processed) {
+      odometry_restarted = false;
+      const SlamStatistics& st = slam.statistics();
+      diversity.push_back({stamp, st.last_neff, st.resamples > resamples_seen, slam.DistinctAncestors(10),
+                           slam.DistinctAncestors(50), slam.DistinctAncestors(200)});
+      resamples_seen = st.resamples;
+    }
     if (*processed && options.use_odometry) {
       odometry_at_node.resize(static_cast<std::size_t>(slam.last_processed_node_index()) + 1);
       odometry_at_node.back() = slam.odometry_at_last_processed_node();
@@ -257,6 +347,19 @@ int RunSlam(const std::vector<std::string>& args) {
                "(%.1fx real time); %d particles on %d threads; peak memory %.0f MB\n",
                st.scans, st.processed, st.rejected, st.resamples, data_seconds, wall, data_seconds / std::max(wall, 1e-9),
                options.particles, pool.size(), PeakMemoryMegabytes());
+  std::fprintf(stderr, "slam: diversity: %s\n", DiversitySummary(diversity, options.particles).c_str());
+  if (!flags.GetString("out-diversity").empty()) {
+    if (Status s = WriteDiversityCsv(diversity, flags.GetString("out-diversity")); !s.ok()) {
+      std::cerr << "slam: " << s.message() << "\n";
+      return 1;
+    }
+  }
+  if (!flags.GetString("plot-diversity").empty()) {
+    if (Status s = WriteDiversitySvg(diversity, options.particles, flags.GetString("plot-diversity")); !s.ok()) {
+      std::cerr << "slam: " << s.message() << "\n";
+      return 1;
+    }
+  }
   return 0;
 }
 

@@ -67,6 +67,18 @@ int RbpfSlam::best_particle() const {
   return best;
 }
 
+int RbpfSlam::DistinctAncestors(int readings_back) const {
+  std::vector<const TrajectoryNode*> ancestors;
+  const int index = node_count_ - 1 - readings_back;
+  for (const Particle& p : particles_) {
+    const TrajectoryNode* n = p.node.get();
+    while (n != nullptr && n->index > index) n = n->parent.get();
+    if (n != nullptr) ancestors.push_back(n);
+  }
+  std::sort(ancestors.begin(), ancestors.end());
+  return static_cast<int>(std::unique(ancestors.begin(), ancestors.end()) - ancestors.begin());
+}
+
 std::vector<Rigid2> RbpfSlam::BestTrajectory() const {
   std::vector<Rigid2> poses(node_count_);
   for (const TrajectoryNode* n = particles_[best_particle()].node.get(); n != nullptr; n = n->parent.get()) {

@@ -181,6 +181,12 @@ class RbpfSlam {
   // readings were folded into whatever keeps them (the rich layers' checkpoint).
   void ReleaseReadings(const std::shared_ptr<const TrajectoryNode>& ancestor);
 
+  // How many distinct trajectories the particles hold `readings_back` processed readings ago:
+  // the distinct nodes among their ancestors that far back (1 = the set collapsed onto one
+  // ancestor there; the particle count = every particle has its own history). The filter's
+  // diversity, which decides whether the right loop can still close.
+  int DistinctAncestors(int readings_back) const;
+
   // Poses of the best particle's trajectory indexed by node index.
   std::vector<Rigid2> BestTrajectory() const;
 
