@@ -100,7 +100,7 @@ int RunSim(const std::vector<std::string>& args) {
               "as `t x y theta` lines, and the cameras' calibration. Deterministic for a seed; runs as fast\n"
               "as the CPU allows.");
   flags.String("world", "warehouse",
-               "built-in world (warehouse, corridor), a world JSON file, or calibration: the robot standing while a heated\n"
+               "built-in world (warehouse, corridor, courtyard), a world JSON file, or calibration: the robot standing while a heated\n"
                "                            9x6 checkerboard of 0.10 m squares is carried through --calibration-poses poses");
   flags.Int("calibration-poses", 40, "--world calibration: how many board poses (one laser scan, thermal and visible frame each)");
   flags.Double("duration", 120.0, "simulated seconds");
