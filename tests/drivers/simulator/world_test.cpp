@@ -28,6 +28,17 @@ TEST_CASE("The built-in worlds load with their walls, objects, events and tours"
   bool has_glass = false;
   for (const auto& w : corridor->walls) has_glass |= w.material == Material::kGlass;
   CHECK(has_glass);
+
+  // The loop-closure building: a tour round a courtyard that comes back to its start.
+  StatusOr<World> courtyard = LoadBuiltinWorld("courtyard");
+  REQUIRE(courtyard.ok());
+  CHECK(courtyard->robot.loop);
+  double lap_meters = (courtyard->robot.waypoints.front() - courtyard->robot.start.translation()).norm();
+  for (std::size_t i = 1; i < courtyard->robot.waypoints.size(); ++i) {
+    lap_meters += (courtyard->robot.waypoints[i] - courtyard->robot.waypoints[i - 1]).norm();
+  }
+  CHECK(lap_meters > 140.0);
+  CHECK((courtyard->robot.waypoints.back() - courtyard->robot.start.translation()).norm() < 0.5);
   CHECK_FALSE(LoadBuiltinWorld("atlantis").ok());
 }
 
