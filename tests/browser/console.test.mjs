@@ -5,7 +5,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, mkdtempSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
@@ -158,6 +158,26 @@ test('after the server restarts the page reconnects and shows the map again', as
   // The new server's map starts over: its resync clears the old tiles and sends its own.
   await page.waitForFunction(() => window.richmap.tiles.tiles.size >= 4, null, { timeout: 60000 });
   await page.screenshot({ path: `${artifacts}/06-reconnected.png` });
+});
+
+test('a map that cannot be saved shows a warning on the console, naming why', async () => {
+  // A folder where the temporary file goes: every save fails, as on a read-only or full disk.
+  const dir = mkdtempSync(join(tmpdir(), 'richmap-state-'));
+  mkdirSync(join(dir, '.state.tmp', 'blocked'), { recursive: true });
+  const blocked = await startServer(0, ['--state', dir, '--state-interval', '0.5']);
+  const other = await browser.newPage();
+  try {
+    await other.goto(`http://127.0.0.1:${blocked.port}/`);
+    await other.waitForFunction(() => !document.getElementById('state-warning').hidden, null, { timeout: 60000 });
+    const text = await other.textContent('#state-warning');
+    assert.match(text, /not being saved/);
+    assert.match(text, /Is a directory/);
+    await other.screenshot({ path: `${artifacts}/08-state-warning.png` });
+  } finally {
+    await other.close();
+    await stopServer(blocked.child);
+    rmSync(dir, { recursive: true, force: true });
+  }
 });
 
 test('over https the page loads, its WebSocket is wss, and tiles appear', async () => {
