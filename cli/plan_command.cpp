@@ -6,6 +6,8 @@
 #include "cli/commands.h"
 #include "cli/file_text.h"
 #include "cli/flags.h"
+#include "server/state/state_store.h"
+#include "server/state/state_writer.h"
 #include "server/plan/plan_geojson.h"
 #include "server/plan/plan_input.h"
 #include "server/plan/plan_render.h"
@@ -20,7 +22,8 @@ int RunPlan(const std::vector<std::string>& args) {
               "on standard paper (several sheets with overlap marks when it does not fit). The output's\n"
               "extension picks the format: .pdf, .svg (millimetres, one group per layer) or .geojson\n"
               "(RFC 7946; map metres, or WGS84 with --anchor).");
-  flags.String("map", "", "the map's prefix (PREFIX.yaml, .pgm, .temperature.pfm, .instances.json, .path.json)", true);
+  flags.String("map", "", "the map's prefix (PREFIX.yaml, .pgm, .temperature.pfm, .instances.json, .path.json)");
+  flags.String("state", "", "instead of --map: the folder of `serve --state` (its newest saved map; the server need not run)");
   flags.String("out", "", "plan.pdf, plan.svg or plan.geojson", true);
   flags.String("scale", "100", "1:N with N one of 50, 100, 200, 250, 500, 1000, or fit (the largest that fits one sheet)");
   flags.String("paper", "A3", "A4, A3 or A2 (the orientation is chosen to fit)");
@@ -47,10 +50,23 @@ int RunPlan(const std::vector<std::string>& args) {
                                                                     {"north", north}});
   if (!options.ok()) return fail(options.status().message());
   options->date_text = server::UtcNowText();
-  StatusOr<server::PlanInput> input = server::LoadPlanInput(flags.GetString("map"));
+  if (flags.GetString("map").empty() == flags.GetString("state").empty()) return fail("give one of --map PREFIX or --state DIR");
+  StatusOr<server::PlanInput> input = Status::Error("no input");
+  std::string source = flags.GetString("map");
+  if (!flags.GetString("state").empty()) {
+    // Read only: a plan never renames or removes the files of a server that may be running.
+    StatusOr<std::optional<server::LoadedState>> loaded = server::LoadNewestState(flags.GetString("state"));
+    if (!loaded.ok()) return fail(loaded.status().message());
+    if (!*loaded) return fail(flags.GetString("state") + ": holds no saved map");
+    for (const std::string& why : (*loaded)->refused) std::cerr << "plan: skipped " << why << "\n";
+    source = (*loaded)->path;
+    input = server::PlanInputFromSnapshot(server::SnapshotOfSavedMap((*loaded)->state.map));
+  } else {
+    input = server::LoadPlanInput(flags.GetString("map"));
+  }
   if (!input.ok()) return fail(input.status().message());
   StatusOr<server::PlanModel> model = server::BuildPlanModel(*input);
-  if (!model.ok()) return fail(flags.GetString("map") + ": " + model.status().message());
+  if (!model.ok()) return fail(source + ": " + model.status().message());
   std::string bytes;
   if (ends_with(".pdf")) {
     StatusOr<std::vector<std::uint8_t>> pdf = server::RenderPlanPdf(*model, *options);

@@ -30,27 +30,11 @@ Status SyncFolder(const std::string& directory) {
   return Status::Ok();
 }
 
-}  // namespace
-
-StatusOr<StateStore> StateStore::Open(const std::string& directory, int keep) {
-  if (directory.empty()) return Status::Error("--state: give a folder");
-  if (keep < 2) return Status::Error("state: keep at least 2 files, so a corrupt one leaves the one before");
-  std::error_code error;
-  std::filesystem::create_directories(directory, error);
-  if (error) return Status::Error("--state " + directory + ": cannot create the folder: " + error.message());
-  if (!std::filesystem::is_directory(directory, error)) return Status::Error("--state " + directory + ": not a folder");
-  StateStore store(directory, keep);
-  const auto files = store.List();
-  if (!files.empty()) store.next_sequence_ = files.back().first + 1;
-  // A temporary file left by a crash mid-write is never a state: it goes.
-  std::filesystem::remove(directory + "/.state.tmp", error);
-  return store;
-}
-
-std::vector<std::pair<std::uint64_t, std::string>> StateStore::List() const {
+// The state files, oldest first, with their sequence numbers.
+std::vector<std::pair<std::uint64_t, std::string>> ListStates(const std::string& directory) {
   std::vector<std::pair<std::uint64_t, std::string>> files;
   std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(directory_, error)) {
+  for (const auto& entry : std::filesystem::directory_iterator(directory, error)) {
     const std::string name = entry.path().filename().string();
     const std::size_t prefix = std::strlen(kPrefix), suffix = std::strlen(kSuffix);
     if (name.size() <= prefix + suffix || name.rfind(kPrefix, 0) != 0 || name.substr(name.size() - suffix) != kSuffix) continue;
@@ -62,9 +46,9 @@ std::vector<std::pair<std::uint64_t, std::string>> StateStore::List() const {
   return files;
 }
 
-StatusOr<std::optional<LoadedState>> StateStore::LoadNewest() {
+StatusOr<std::optional<LoadedState>> LoadNewestIn(const std::string& directory, bool set_refused_aside) {
   std::vector<std::string> refused;
-  auto files = List();
+  const auto files = ListStates(directory);
   for (auto it = files.rbegin(); it != files.rend(); ++it) {
     const std::string& path = it->second;
     std::ifstream in(path, std::ios::binary);
@@ -73,16 +57,43 @@ StatusOr<std::optional<LoadedState>> StateStore::LoadNewest() {
                                             : DecodeState(bytes, path);
     if (decoded.ok()) return std::optional<LoadedState>(LoadedState{std::move(decoded).value(), path, refused});
     refused.push_back(decoded.status().message());
-    std::error_code error;
-    std::filesystem::rename(path, path + ".refused", error);
+    if (set_refused_aside) {
+      std::error_code error;
+      std::filesystem::rename(path, path + ".refused", error);
+    }
   }
   if (!refused.empty()) {
-    std::string message = "no saved state in " + directory_ + " could be read:";
+    std::string message = "no saved state in " + directory + " could be read:";
     for (const std::string& r : refused) message += "\n  " + r;
     return Status::Error(message);
   }
   return std::optional<LoadedState>();
 }
+
+}  // namespace
+
+StatusOr<StateStore> StateStore::Open(const std::string& directory, int keep) {
+  if (directory.empty()) return Status::Error("--state: give a folder");
+  if (keep < 2) return Status::Error("state: keep at least 2 files, so a corrupt one leaves the one before");
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error) return Status::Error("--state " + directory + ": cannot create the folder: " + error.message());
+  if (!std::filesystem::is_directory(directory, error)) return Status::Error("--state " + directory + ": not a folder");
+  StateStore store(directory, keep);
+  const auto files = ListStates(directory);
+  if (!files.empty()) store.next_sequence_ = files.back().first + 1;
+  // A temporary file left by a crash mid-write is never a state: it goes.
+  std::filesystem::remove(directory + "/.state.tmp", error);
+  return store;
+}
+
+StatusOr<std::optional<LoadedState>> LoadNewestState(const std::string& directory) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(directory, error)) return Status::Error(directory + ": not a folder");
+  return LoadNewestIn(directory, /*set_refused_aside=*/false);
+}
+
+StatusOr<std::optional<LoadedState>> StateStore::LoadNewest() { return LoadNewestIn(directory_, /*set_refused_aside=*/true); }
 
 StatusOr<std::string> StateStore::Save(const std::vector<std::uint8_t>& bytes) {
   const std::string temporary = directory_ + "/.state.tmp";
@@ -116,7 +127,7 @@ StatusOr<std::string> StateStore::Save(const std::vector<std::uint8_t>& bytes) {
   if (rename(temporary.c_str(), path.c_str()) != 0) return fail("cannot rename " + temporary + " to " + path + ": " + Errno());
   ++next_sequence_;
   if (Status s = SyncFolder(directory_); !s.ok()) return s;
-  auto files = List();
+  auto files = ListStates(directory_);
   std::error_code ignored;  // an old file that stays costs disk, not the state
   for (std::size_t i = 0; i + keep_ < files.size(); ++i) std::filesystem::remove(files[i].second, ignored);
   return path;

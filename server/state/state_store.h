@@ -22,6 +22,10 @@ struct LoadedState {
   std::vector<std::string> refused;
 };
 
+// Read only, for tools (`richmap plan --state`): the newest state that decodes, the refused
+// ones named but left as they are; the folder is not created. nullopt: no state there.
+StatusOr<std::optional<LoadedState>> LoadNewestState(const std::string& directory);
+
 class StateStore {
  public:
   // Creates the folder if needed; an error when it cannot be created or is not a folder.
@@ -40,8 +44,6 @@ class StateStore {
 
  private:
   StateStore(std::string directory, int keep) : directory_(std::move(directory)), keep_(keep) {}
-  // The state files, oldest first, with their sequence numbers.
-  std::vector<std::pair<std::uint64_t, std::string>> List() const;
 
   std::string directory_;
   int keep_;

@@ -35,6 +35,22 @@ SavedState StateOfSnapshot(const MapSnapshot& snapshot, nlohmann::json sources) 
   return state;
 }
 
+MapSnapshot SnapshotOfSavedMap(const SavedMap& saved) {
+  MapSnapshot s;
+  s.version = saved.version;
+  s.stamp_seconds = saved.stamp_seconds;
+  s.occupancy = saved.occupancy;
+  s.temperature = saved.temperature;
+  s.object_layer = saved.objects;
+  s.objects = saved.instances;
+  s.removed_objects = saved.removed;
+  s.map_from_robot = saved.map_from_robot;
+  for (const RbpfSlam::SavedNode& node : saved.trajectory) s.path_meters.push_back(node.pose.translation());
+  s.scans = saved.scans;
+  s.processed = static_cast<int>(saved.trajectory.size());
+  return s;
+}
+
 StateWriter::StateWriter(StateStore store, std::function<SnapshotPtr()> latest, std::function<nlohmann::json()> sources,
                          const StateWriterOptions& options)
     : store_(std::move(store)), latest_(std::move(latest)), sources_(std::move(sources)), options_(options) {

@@ -39,6 +39,8 @@ struct StateWriterStatus {
 
 // The saved state of a snapshot: its trajectory read from its best node.
 SavedState StateOfSnapshot(const MapSnapshot& snapshot, nlohmann::json sources);
+// And back: what a saved map shows (a plan of it, `richmap plan --state DIR`).
+MapSnapshot SnapshotOfSavedMap(const SavedMap& saved);
 
 class StateWriter {
  public:

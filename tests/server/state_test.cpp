@@ -181,6 +181,15 @@ TEST_CASE("The store falls back to the state before a corrupt one and keeps the 
     f.seekp(static_cast<std::streamoff>(kStateHeaderBytes) + 3);
     f.put('\x5a');
   }
+  // A tool reads without touching: the corrupt file stays where it is.
+  StatusOr<std::optional<LoadedState>> read_only = LoadNewestState(dir.File("state"));
+  REQUIRE(read_only.ok());
+  REQUIRE(read_only->has_value());
+  CHECK((*read_only)->state.map.version == 2);
+  CHECK((*read_only)->refused.size() == 1);
+  CHECK(std::filesystem::exists(*newest));
+  CHECK_FALSE(LoadNewestState(dir.File("no-such-folder")).ok());
+
   StatusOr<StateStore> reopened = StateStore::Open(dir.File("state"));
   REQUIRE(reopened.ok());
   StatusOr<std::optional<LoadedState>> loaded = reopened->LoadNewest();
@@ -253,6 +262,12 @@ TEST_CASE("The writer saves the snapshot it is given, and only once while it doe
   REQUIRE(loaded.ok());
   REQUIRE(loaded->has_value());
   CHECK((*loaded)->state.sources["simulator"]["world"] == "warehouse");
+  // What a saved map shows is what was published: a plan of it has the walls and objects.
+  const MapSnapshot shown = SnapshotOfSavedMap((*loaded)->state.map);
+  CHECK(shown.version == 5);
+  CHECK(shown.objects.size() == mapped.mapper.instances().size());
+  CHECK(shown.path_meters.size() == (*loaded)->state.map.trajectory.size());
+  CHECK(shown.occupancy.allocated_tiles() == mapped.mapper.best().grid.allocated_tiles());
   CHECK((*loaded)->state.map.trajectory.size() == static_cast<std::size_t>(mapped.mapper.slam().statistics().processed));
 }
 
