@@ -130,8 +130,9 @@ set_tests_properties("serve --thermal gige:// streams Aravis's fake camera into 
   PROPERTIES RESOURCE_LOCK gige_fake_camera TIMEOUT 300)
 add_test(NAME "calibrate recovers both cameras' intrinsics and laser extrinsics on the simulator's calibration scene, and refuses bad input"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/calibrate_scene.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/calibrate_scene)
+# 3.5 minutes alone; a CI machine shared with other jobs has taken over 10.
 set_tests_properties("calibrate recovers both cameras' intrinsics and laser extrinsics on the simulator's calibration scene, and refuses bad input"
-  PROPERTIES TIMEOUT 600)
+  PROPERTIES TIMEOUT 1200)
 add_test(NAME "richmap plan prints the warehouse at 1:100 on A3 to within 1 % on the page, and writes SVG layers and RFC 7946 GeoJSON"
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plan_warehouse.sh $<TARGET_FILE:richmap> ${CMAKE_CURRENT_BINARY_DIR}/plan_warehouse)
 set_tests_properties("richmap plan prints the warehouse at 1:100 on A3 to within 1 % on the page, and writes SVG layers and RFC 7946 GeoJSON"
