@@ -17,6 +17,7 @@
 #include "server/state/state_codec.h"
 #include "server/state/state_store.h"
 #include "server/state/state_writer.h"
+#include "tests/support/grid_compare.h"
 #include "tests/support/temp_dir.h"
 
 namespace richmap::server {
@@ -40,23 +41,10 @@ sim::SimulatorOptions SimOptions() {
   return options;
 }
 
+// A saved grid must come back with the very tiles it had: a tile in one only counts too.
 template <typename Grid, typename Same>
 int CellsThatDiffer(const Grid& a, const Grid& b, Same same) {
-  int differ = 0;
-  const Eigen::Vector2i t0 = a.min_tile().cwiseMin(b.min_tile());
-  const Eigen::Vector2i t1 = (a.min_tile() + a.tile_count()).cwiseMax(b.min_tile() + b.tile_count());
-  for (int ty = t0.y(); ty < t1.y(); ++ty) {
-    for (int tx = t0.x(); tx < t1.x(); ++tx) {
-      if ((a.FindTile(tx, ty) == nullptr) != (b.FindTile(tx, ty) == nullptr)) ++differ;
-      for (int cy = 0; cy < Grid::kTileSize; ++cy) {
-        for (int cx = 0; cx < Grid::kTileSize; ++cx) {
-          const Eigen::Vector2i cell(tx * Grid::kTileSize + cx, ty * Grid::kTileSize + cy);
-          differ += !same(a.Get(cell), b.Get(cell));
-        }
-      }
-    }
-  }
-  return differ;
+  return testing::CellsThatDiffer(a, b, same, /*count_tiles=*/true);
 }
 
 bool SameOccupancy(const OccupancyCell& x, const OccupancyCell& y) {

@@ -6,27 +6,12 @@
 
 #include "drivers/simulator/simulator.h"
 #include "mapping/fusion/rich_mapper.h"
+#include "tests/support/grid_compare.h"
 
 namespace richmap {
 namespace {
 
-template <typename Grid, typename Same>
-int CellsThatDiffer(const Grid& a, const Grid& b, Same same) {
-  int differ = 0;
-  const Eigen::Vector2i t0 = a.min_tile().cwiseMin(b.min_tile());
-  const Eigen::Vector2i t1 = (a.min_tile() + a.tile_count()).cwiseMax(b.min_tile() + b.tile_count());
-  for (int ty = t0.y(); ty < t1.y(); ++ty) {
-    for (int tx = t0.x(); tx < t1.x(); ++tx) {
-      for (int cy = 0; cy < Grid::kTileSize; ++cy) {
-        for (int cx = 0; cx < Grid::kTileSize; ++cx) {
-          const Eigen::Vector2i cell(tx * Grid::kTileSize + cx, ty * Grid::kTileSize + cy);
-          differ += !same(a.Get(cell), b.Get(cell));
-        }
-      }
-    }
-  }
-  return differ;
-}
+using testing::CellsThatDiffer;
 
 TEST_CASE("Checkpointed rich layers equal a full replay's, and old readings are released",
           "[mapping][fusion][integration]") {
