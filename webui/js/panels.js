@@ -38,7 +38,9 @@ export function showStatus(status) {
       : 'not saved yet']);
     if (state.failing) warn = `⚠ The map is not being saved: ${state.last_error}. Mapping goes on in memory; a crash now would lose what was mapped since the last save.`;
     else if (state.resumed && state.resumed.refused && state.resumed.refused.length) {
-      warn = `⚠ Resumed from an older saved map: ${state.resumed.refused.join('; ')}`;
+      warn = state.resumed.path
+        ? `⚠ Resumed from an older saved map: ${state.resumed.refused.join('; ')}`
+        : `⚠ No saved map could be read; a new map was started: ${state.resumed.refused.join('; ')}`;
     }
   }
   if (warning) {
