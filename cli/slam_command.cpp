@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <type_traits>
 
 #include "cli/commands.h"
 #include "cli/file_text.h"
@@ -16,6 +17,7 @@
 #include "mapping/evaluation/trajectory_metrics.h"
 #include "drivers/replay/carmen_reader.h"
 #include "mapping/sensor/input_gate.h"
+#include "mapping/slam/graph_slam.h"
 #include "mapping/slam/rbpf_slam.h"
 #include "runtime/thread_pool.h"
 #include "server/export/map_image.h"
@@ -137,65 +139,13 @@ Status WriteDiversitySvg(const std::vector<DiversitySample>& d, int particles, c
   return Status::Ok();
 }
 
-}  // namespace
+OccupancyGrid FinalMap(const RbpfSlam& slam) { return slam.particle(slam.best_particle()).grid; }
+OccupancyGrid FinalMap(const GraphSlam& slam) { return slam.Map(); }
 
-int RunSlam(const std::vector<std::string>& args) {
-  Flags flags("slam",
-              "Maps a CARMEN log offline with the RBPF (GMapping's algorithm with the improved proposal),\n"
-              "with or without odometry. Writes the best particle's final trajectory — one pose per scan of the\n"
-              "log, processed or not, and one per ODOM stamp when the log has odometry — and its map as\n"
-              "PGM + YAML (ROS map_server) and PNG.");
-  flags.String("log", "", "CARMEN log (plain or .gz); required but with --print-slam-config");
-  flags.Bool("no-odometry", "ignore odometry: a correlative scan-to-map search gives the motion prior");
-  flags.Int("particles", 30, "number of particles");
-  flags.Int("seed", 1, "random seed");
-  flags.Int("threads", 0, "worker threads (0 = one per core)");
-  flags.Double("fov-degrees", 180.0, "field of view of FLASER/RLASER scans");
-  flags.Bool("strict", "stop at the first malformed log line instead of skipping it");
-  flags.Double("max-range", 30.0, "beams are used up to this range (m)");
-  flags.String("out-trajectory", "", "write the trajectory here (t x y theta per line)");
-  flags.String("out-map", "", "write PREFIX.pgm, PREFIX.yaml, PREFIX.png");
-  flags.String("plot", "", "write a PNG of the trajectory (blue) over the map");
-  flags.String("reference", "", "with --plot: a reference trajectory (t x y theta) drawn in red, SE(2)-aligned");
-  flags.String("out-diversity", "", "write, per processed scan, Neff, whether it resampled and the distinct ancestors "
-               "10, 50 and 200 readings back (CSV)");
-  flags.String("plot-diversity", "", "write an SVG of Neff / N and the distinct ancestors 50 readings back / N per processed scan");
-  AddSlamConfigFlag(&flags);
-  flags.Bool("print-slam-config", "print every SLAM option (with --slam-config and the flags applied) as JSON and exit");
-  if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
-  StatusOr<SlamOptions> configured = SlamOptionsFromFlags(
-      flags, SlamOptions{}, {"particles", "seed", "no-odometry", "max-range"}, [&](const std::string& name, SlamOptions* o) {
-        if (name == "particles") o->particles = static_cast<int>(flags.GetInt("particles"));
-        if (name == "seed") o->seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
-        if (name == "no-odometry") o->use_odometry = !flags.GetBool("no-odometry");
-        if (name == "max-range") o->max_usable_range_meters = flags.GetDouble("max-range");
-      });
-  if (!configured.ok()) {
-    std::cerr << "slam: " << configured.status().message() << "\n";
-    return 2;
-  }
-  SlamOptions options = *configured;
-  if (flags.GetBool("print-slam-config")) {
-    std::cout << SlamConfigJson(options).dump(2) << "\n";
-    return 0;
-  }
-  if (flags.GetString("log").empty()) {
-    std::cerr << "slam: --log is required\n";
-    return 2;
-  }
-  carmen::ReaderOptions reader_options;
-  reader_options.parse.flaser_field_of_view_degrees = flags.GetDouble("fov-degrees");
-  reader_options.strict = flags.GetBool("strict");
-  reader_options.parse.decode_camera_lines = false;  // SLAM needs the laser and odometry only
-  StatusOr<carmen::LogContents> log = carmen::ReadLog(flags.GetString("log"), reader_options);
-  if (!log.ok()) {
-    std::cerr << "slam: " << log.status().message() << "\n";
-    return 1;
-  }
-  for (const auto& e : log->errors) std::cerr << "slam: skipped " << e << "\n";
-
-  ThreadPool pool(static_cast<int>(flags.GetInt("threads")));
-  RbpfSlam slam(options, [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); });
+// The log through one back end, then its outputs.
+template <typename Slam>
+int MapLog(Slam& slam, const Flags& flags, const SlamOptions& options, const carmen::LogContents* log, ThreadPool& pool) {
+  constexpr bool kFilter = std::is_same_v<Slam, RbpfSlam>;
   std::vector<PendingPose> pending;
   std::vector<Rigid2> odometry_at_node;  // by node index (odometry mode)
   std::optional<Rigid2> odometry;
@@ -246,7 +196,7 @@ int RunSlam(const std::vector<std::string>& args) {
     ++scans_seen;
     // A laser line carries the odometry of its own moment; prefer it to the last ODOM line.
     std::optional<Rigid2> scan_odometry = scan.odom_from_robot ? scan.odom_from_robot : odometry;
-    StatusOr<bool> processed = slam.AddScan(scan, options.use_odometry ? scan_odometry : std::nullopt);
+    StatusOr<bool> processed = slam.AddScan(scan, options.use_odometry ? scan_odometry : std::optional<Rigid2>{});
     if (!processed.ok()) {
       if (++refused_printed <= 20) {
         std::cerr << "slam: " << flags.GetString("log") << ":" << log->line_numbers[index] << ": "
@@ -256,10 +206,12 @@ int RunSlam(const std::vector<std::string>& args) {
     }
     if (*processed) {
       odometry_restarted = false;
-      const SlamStatistics& st = slam.statistics();
-      diversity.push_back({stamp, st.last_neff, st.resamples > resamples_seen, slam.DistinctAncestors(10),
-                           slam.DistinctAncestors(50), slam.DistinctAncestors(200)});
-      resamples_seen = st.resamples;
+      if constexpr (kFilter) {
+        const SlamStatistics& st = slam.statistics();
+        diversity.push_back({stamp, st.last_neff, st.resamples > resamples_seen, slam.DistinctAncestors(10),
+                             slam.DistinctAncestors(50), slam.DistinctAncestors(200)});
+        resamples_seen = st.resamples;
+      }
     }
     if (*processed && options.use_odometry) {
       odometry_at_node.resize(static_cast<std::size_t>(slam.last_processed_node_index()) + 1);
@@ -275,9 +227,11 @@ int RunSlam(const std::vector<std::string>& args) {
     }
   }
   if (progress) std::fprintf(stderr, "\n");
+  if constexpr (!kFilter) slam.Finish();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const std::vector<Rigid2> nodes = slam.BestTrajectory();
+  const OccupancyGrid final_map = FinalMap(slam);
   // A pose between two processed scans: odometry since the first, with the part of the
   // odometry's error that the second scan's match revealed taken out in proportion to the
   // distance travelled (offline, the next node is known). Without it the 3-5 % scale error
@@ -311,7 +265,7 @@ int RunSlam(const std::vector<std::string>& args) {
     }
   }
   if (!flags.GetString("out-map").empty()) {
-    const GridImage image = RenderOccupancy(slam.particle(slam.best_particle()).grid, 205);
+    const GridImage image = RenderOccupancy(final_map, 205);
     if (Status s = server::WriteOccupancyMap(image, flags.GetString("out-map")); !s.ok()) {
       std::cerr << "slam: " << s.message() << "\n";
       return 1;
@@ -333,34 +287,115 @@ int RunSlam(const std::vector<std::string>& args) {
       }
       reference = std::move(parsed).value();
     }
-    const GridImage image = RenderOccupancy(slam.particle(slam.best_particle()).grid, 205);
+    const GridImage image = RenderOccupancy(final_map, 205);
     if (Status s = WriteTrajectoryPlot(image, estimate, reference, flags.GetString("plot")); !s.ok()) {
       std::cerr << "slam: " << s.message() << "\n";
       return 1;
     }
   }
-  const SlamStatistics& st = slam.statistics();
   const double data_seconds = std::max(0.0, last_stamp - first_stamp);
   if (gate.counts().refused_total() > 0) std::cerr << "slam: refused as implausible: " << GateSummary(gate.counts()) << "\n";
-  std::fprintf(stderr,
-               "slam: %d scans, %d processed, %d rejected, %d resamplings; %.1f s of data in %.1f s wall "
-               "(%.1fx real time); %d particles on %d threads; peak memory %.0f MB\n",
-               st.scans, st.processed, st.rejected, st.resamples, data_seconds, wall, data_seconds / std::max(wall, 1e-9),
-               options.particles, pool.size(), PeakMemoryMegabytes());
-  std::fprintf(stderr, "slam: diversity: %s\n", DiversitySummary(diversity, options.particles).c_str());
-  if (!flags.GetString("out-diversity").empty()) {
-    if (Status s = WriteDiversityCsv(diversity, flags.GetString("out-diversity")); !s.ok()) {
-      std::cerr << "slam: " << s.message() << "\n";
-      return 1;
+  const auto& st = slam.statistics();
+  if constexpr (kFilter) {
+    std::fprintf(stderr,
+                 "slam: %d scans, %d processed, %d rejected, %d resamplings; %.1f s of data in %.1f s wall "
+                 "(%.1fx real time); %d particles on %d threads; peak memory %.0f MB\n",
+                 st.scans, st.processed, st.rejected, st.resamples, data_seconds, wall, data_seconds / std::max(wall, 1e-9),
+                 options.particles, pool.size(), PeakMemoryMegabytes());
+    std::fprintf(stderr, "slam: diversity: %s\n", DiversitySummary(diversity, options.particles).c_str());
+    if (!flags.GetString("out-diversity").empty()) {
+      if (Status s = WriteDiversityCsv(diversity, flags.GetString("out-diversity")); !s.ok()) {
+        std::cerr << "slam: " << s.message() << "\n";
+        return 1;
+      }
     }
-  }
-  if (!flags.GetString("plot-diversity").empty()) {
-    if (Status s = WriteDiversitySvg(diversity, options.particles, flags.GetString("plot-diversity")); !s.ok()) {
-      std::cerr << "slam: " << s.message() << "\n";
-      return 1;
+    if (!flags.GetString("plot-diversity").empty()) {
+      if (Status s = WriteDiversitySvg(diversity, options.particles, flags.GetString("plot-diversity")); !s.ok()) {
+        std::cerr << "slam: " << s.message() << "\n";
+        return 1;
+      }
     }
+  } else {
+    std::fprintf(stderr,
+                 "slam: %d scans, %d processed, %d rejected; %d loop closures of %d searches, %d optimisations; %.1f s of "
+                 "data in %.1f s wall (%.1fx real time) on %d threads; peak memory %.0f MB\n",
+                 st.scans, st.processed, st.rejected, st.loop_closures, st.loop_searches, st.optimizations, data_seconds, wall,
+                 data_seconds / std::max(wall, 1e-9), pool.size(), PeakMemoryMegabytes());
   }
   return 0;
+}
+
+}  // namespace
+
+int RunSlam(const std::vector<std::string>& args) {
+  Flags flags("slam",
+              "Maps a CARMEN log offline with the RBPF (GMapping's algorithm with the improved proposal),\n"
+              "with or without odometry. Writes the best particle's final trajectory — one pose per scan of the\n"
+              "log, processed or not, and one per ODOM stamp when the log has odometry — and its map as\n"
+              "PGM + YAML (ROS map_server) and PNG.");
+  flags.String("log", "", "CARMEN log (plain or .gz); required but with --print-slam-config");
+  flags.Bool("no-odometry", "ignore odometry: a correlative scan-to-map search gives the motion prior");
+  flags.String("backend", "rbpf", "rbpf: the particle filter; graph: one trajectory, scan-to-map matching and loop "
+               "closures optimised as a pose graph");
+  flags.Int("particles", 30, "number of particles (rbpf)");
+  flags.Int("seed", 1, "random seed");
+  flags.Int("threads", 0, "worker threads (0 = one per core)");
+  flags.Double("fov-degrees", 180.0, "field of view of FLASER/RLASER scans");
+  flags.Bool("strict", "stop at the first malformed log line instead of skipping it");
+  flags.Double("max-range", 30.0, "beams are used up to this range (m)");
+  flags.String("out-trajectory", "", "write the trajectory here (t x y theta per line)");
+  flags.String("out-map", "", "write PREFIX.pgm, PREFIX.yaml, PREFIX.png");
+  flags.String("plot", "", "write a PNG of the trajectory (blue) over the map");
+  flags.String("reference", "", "with --plot: a reference trajectory (t x y theta) drawn in red, SE(2)-aligned");
+  flags.String("out-diversity", "", "write, per processed scan, Neff, whether it resampled and the distinct ancestors "
+               "10, 50 and 200 readings back (CSV)");
+  flags.String("plot-diversity", "", "write an SVG of Neff / N and the distinct ancestors 50 readings back / N per processed scan");
+  AddSlamConfigFlag(&flags);
+  flags.Bool("print-slam-config", "print every SLAM option (with --slam-config and the flags applied) as JSON and exit");
+  if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
+  StatusOr<SlamOptions> configured = SlamOptionsFromFlags(
+      flags, SlamOptions{}, {"particles", "seed", "no-odometry", "max-range"}, [&](const std::string& name, SlamOptions* o) {
+        if (name == "particles") o->particles = static_cast<int>(flags.GetInt("particles"));
+        if (name == "seed") o->seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
+        if (name == "no-odometry") o->use_odometry = !flags.GetBool("no-odometry");
+        if (name == "max-range") o->max_usable_range_meters = flags.GetDouble("max-range");
+      });
+  if (!configured.ok()) {
+    std::cerr << "slam: " << configured.status().message() << "\n";
+    return 2;
+  }
+  SlamOptions options = *configured;
+  if (flags.GetBool("print-slam-config")) {
+    std::cout << SlamConfigJson(options).dump(2) << "\n";
+    return 0;
+  }
+  if (flags.GetString("backend") != "rbpf" && flags.GetString("backend") != "graph") {
+    std::cerr << "slam: --backend must be rbpf or graph, not '" << flags.GetString("backend") << "'\n";
+    return 2;
+  }
+  if (flags.GetString("log").empty()) {
+    std::cerr << "slam: --log is required\n";
+    return 2;
+  }
+  carmen::ReaderOptions reader_options;
+  reader_options.parse.flaser_field_of_view_degrees = flags.GetDouble("fov-degrees");
+  reader_options.strict = flags.GetBool("strict");
+  reader_options.parse.decode_camera_lines = false;  // SLAM needs the laser and odometry only
+  StatusOr<carmen::LogContents> log = carmen::ReadLog(flags.GetString("log"), reader_options);
+  if (!log.ok()) {
+    std::cerr << "slam: " << log.status().message() << "\n";
+    return 1;
+  }
+  for (const auto& e : log->errors) std::cerr << "slam: skipped " << e << "\n";
+
+  ThreadPool pool(static_cast<int>(flags.GetInt("threads")));
+  const ParallelFor parallel = [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); };
+  if (flags.GetString("backend") == "graph") {
+    GraphSlam slam(options, parallel);
+    return MapLog(slam, flags, options, &*log, pool);
+  }
+  RbpfSlam slam(options, parallel);
+  return MapLog(slam, flags, options, &*log, pool);
 }
 
 }  // namespace richmap::cli

@@ -64,6 +64,32 @@ void Fields(B& b, SlamOptions* o) {
     c.Bind("field_radius_meters", &o->correlative.field_radius_meters);
     c.Bind("pyramid_depth", &o->correlative.pyramid_depth);
   }
+  {
+    auto g = b.Child("graph");
+    g.Bind("local_map_nodes", &o->graph.local_map_nodes);
+    g.Bind("sequential_sigma_meters", &o->graph.sequential_sigma_meters);
+    g.Bind("sequential_sigma_radians", &o->graph.sequential_sigma_radians);
+    g.Bind("front_min_linear_window_meters", &o->graph.front_min_linear_window_meters);
+    g.Bind("front_window_per_meter", &o->graph.front_window_per_meter);
+    g.Bind("front_max_linear_window_meters", &o->graph.front_max_linear_window_meters);
+    g.Bind("front_min_angular_window_radians", &o->graph.front_min_angular_window_radians);
+    g.Bind("front_window_per_radian", &o->graph.front_window_per_radian);
+    g.Bind("front_max_angular_window_radians", &o->graph.front_max_angular_window_radians);
+    g.Bind("loop_every_nodes", &o->graph.loop_every_nodes);
+    g.Bind("loop_min_node_gap", &o->graph.loop_min_node_gap);
+    g.Bind("loop_search_radius_meters", &o->graph.loop_search_radius_meters);
+    g.Bind("loop_neighbourhood_nodes", &o->graph.loop_neighbourhood_nodes);
+    g.Bind("loop_min_window_meters", &o->graph.loop_min_window_meters);
+    g.Bind("loop_drift_fraction", &o->graph.loop_drift_fraction);
+    g.Bind("loop_max_window_meters", &o->graph.loop_max_window_meters);
+    g.Bind("loop_angular_window_radians", &o->graph.loop_angular_window_radians);
+    g.Bind("loop_field_radius_meters", &o->graph.loop_field_radius_meters);
+    g.Bind("loop_min_score", &o->graph.loop_min_score);
+    g.Bind("loop_min_matched_fraction", &o->graph.loop_min_matched_fraction);
+    g.Bind("loop_sigma_meters", &o->graph.loop_sigma_meters);
+    g.Bind("loop_sigma_radians", &o->graph.loop_sigma_radians);
+    g.Bind("loop_robust_scale", &o->graph.loop_robust_scale);
+  }
 }
 
 class JsonPrinter {

@@ -33,6 +33,8 @@ add_library(richmap_mapping STATIC
   slam/scan_matcher.cpp
   slam/correlative_matcher.cpp
   slam/rbpf_slam.cpp
+  slam/pose_graph.cpp
+  slam/graph_slam.cpp
 )
 target_link_libraries(richmap_mapping PUBLIC
   Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d opencv_objdetect

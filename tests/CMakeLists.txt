@@ -33,6 +33,7 @@ richmap_test(mapping_tests
     mapping/grid/occupancy_grid_test.cpp
     mapping/grid/rich_layers_test.cpp
     mapping/slam/slam_test.cpp
+    mapping/slam/pose_graph_test.cpp
     mapping/detection/lbp_cascade_test.cpp
   LIBS richmap_mapping opencv_calib3d)
 

@@ -37,9 +37,47 @@ Status SlamOptions::Validate() const {
       !(constant_velocity_penalty_per_square_meter >= 0.0) || !(narrow_window_velocity_penalty_per_square_meter >= 0.0)) {
     return Status::Error("slam.see_through_penalty/lateral_penalty_per_square_meter/constant_velocity_penalty_per_square_meter: must be >= 0");
   }
-  for (const Status& s : {motion.Validate(), matcher.Validate(), correlative.Validate()}) {
+  for (const Status& s : {motion.Validate(), matcher.Validate(), correlative.Validate(), graph.Validate()}) {
     if (!s.ok()) return s;
   }
+  return Status::Ok();
+}
+
+Status GraphSlamOptions::Validate() const {
+  if (local_map_nodes < 1 || local_map_nodes > 1000) return Status::Error("slam.graph.local_map_nodes: must be 1..1000");
+  if (!(sequential_sigma_meters > 0.0) || !(sequential_sigma_radians > 0.0) || !(loop_sigma_meters > 0.0) ||
+      !(loop_sigma_radians > 0.0)) {
+    return Status::Error("slam.graph.*_sigma_*: must be > 0");
+  }
+  if (!(front_min_linear_window_meters > 0.0 && front_min_linear_window_meters <= front_max_linear_window_meters &&
+        front_max_linear_window_meters <= 5.0) ||
+      !(front_min_angular_window_radians > 0.0 && front_min_angular_window_radians <= front_max_angular_window_radians &&
+        front_max_angular_window_radians <= M_PI) ||
+      !(front_window_per_meter >= 0.0) || !(front_window_per_radian >= 0.0)) {
+    return Status::Error("slam.graph.front_*_window_*: need 0 < min <= max (<= 5 m, <= pi) and growth >= 0");
+  }
+  if (loop_every_nodes < 1) return Status::Error("slam.graph.loop_every_nodes: must be >= 1");
+  if (loop_min_node_gap < 1) return Status::Error("slam.graph.loop_min_node_gap: must be >= 1");
+  if (!(loop_search_radius_meters >= 0.0 && loop_search_radius_meters <= 50.0)) {
+    return Status::Error("slam.graph.loop_search_radius_meters: must be in [0, 50]");
+  }
+  if (loop_neighbourhood_nodes < 0 || loop_neighbourhood_nodes > 200) {
+    return Status::Error("slam.graph.loop_neighbourhood_nodes: must be 0..200");
+  }
+  if (!(loop_min_window_meters > 0.0 && loop_min_window_meters <= loop_max_window_meters && loop_max_window_meters <= 5.0)) {
+    return Status::Error("slam.graph.loop_min_window_meters/loop_max_window_meters: need 0 < min <= max <= 5");
+  }
+  if (!(loop_drift_fraction >= 0.0 && loop_drift_fraction <= 1.0)) return Status::Error("slam.graph.loop_drift_fraction: must be in [0, 1]");
+  if (!(loop_angular_window_radians > 0.0 && loop_angular_window_radians <= M_PI)) {
+    return Status::Error("slam.graph.loop_angular_window_radians: must be in (0, pi]");
+  }
+  if (!(loop_field_radius_meters >= 2.0 && loop_field_radius_meters <= 100.0)) {
+    return Status::Error("slam.graph.loop_field_radius_meters: must be in [2, 100]");
+  }
+  if (!(loop_min_score >= 0.0 && loop_min_score <= 1.0) || !(loop_min_matched_fraction >= 0.0 && loop_min_matched_fraction <= 1.0)) {
+    return Status::Error("slam.graph.loop_min_score/loop_min_matched_fraction: must be in [0, 1]");
+  }
+  if (!(loop_robust_scale >= 0.0)) return Status::Error("slam.graph.loop_robust_scale: must be >= 0");
   return Status::Ok();
 }
 
@@ -232,9 +270,6 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
   // Search around the latest estimate (the last scan's, processed or not).
   const Rigid2 latest = best.pose * latest_node_from_robot_;
   const double dt = seconds_since_last_scan;
-  const double linear = std::min(options_.correlative.linear_window_meters, 0.1 + options_.max_speed_meters_per_second * dt);
-  const double angular = std::min(options_.correlative.angular_window_radians,
-                                  DegreesToRadians(2.0) + options_.max_turn_radians_per_second * dt);
   if (local_map_particle_ != best_index || local_map_node_count_ != node_count_) {
     local_map_ = OccupancyGrid(options_.resolution_meters);
     InsertionOptions insertion = insertion_;
@@ -261,57 +296,12 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
   // of milliseconds a robot cannot change it by much.
   Rigid2 kept_speed;
   if (const TrajectoryNode* node = best.node.get(); node != nullptr && node->parent != nullptr) {
-    const double node_seconds = node->stamp_seconds - node->parent->stamp_seconds;
-    if (node_seconds > 0.0 && dt < 1e3) {
-      const Rigid2 motion = node->parent->pose.inverse() * node->pose;
-      const double ratio = std::min(2.0, dt / node_seconds);
-      kept_speed = Rigid2{ratio * motion.x_meters, ratio * motion.y_meters, ratio * motion.theta_radians};
-    }
+    kept_speed = KeptSpeed(node->parent->pose, node->parent->stamp_seconds, node->pose, node->stamp_seconds, dt);
   }
-  auto search = [&](double linear_window, double angular_window) {
-    const bool narrow = linear_window < options_.correlative.linear_window_meters;
-    const Rigid2 center = narrow ? latest * kept_speed : latest;
-    const Rigid2 expected = latest * kept_speed;
-    const double speed_weight = narrow ? options_.narrow_window_velocity_penalty_per_square_meter
-                                       : options_.constant_velocity_penalty_per_square_meter;
-    const std::vector<CorrelativeResult> found =
-        correlative_.MatchCandidates(field_, prepared, center, linear_window, angular_window, options_.prior_candidates,
-                                     options_.prior_separation_meters, options_.prior_separation_radians, parallel_, 2);
-    const HypothesisPenalties penalties{options_.see_through_penalty, options_.lateral_penalty_per_square_meter,
-                                        speed_weight};
-    ChosenHypothesis chosen = ChooseHypothesis(found, local_map_, prepared, latest, expected, penalties);
-    if (found.empty()) chosen.match = {center, 0.0};  // nothing in the field: keep the prediction
-    return std::make_pair(chosen, center);
-  };
-  auto [chosen, center] = search(linear, angular);
-  // Searches a wider window and keeps what it finds if that is the better hypothesis.
-  auto search_again = [&, &chosen = chosen](double linear_window, double angular_window) {
-    const ChosenHypothesis wider = search(linear_window, angular_window).first;
-    if (wider.value > chosen.value) chosen = wider;
-  };
-  // A match that fits clearly worse than the last scan's may be the wrong place.
-  auto fits_poorly = [&](const CorrelativeResult& match) { return match.score < 0.85 * last_match_score_; };
-  // A best match near the edge of a window narrowed by the time since the last scan may
-  // have its true optimum outside it: stamps in real logs are not always what they say (a
-  // scan stamped 50 ms after the last but turned 28 degrees). Search the full window then.
-  const Rigid2 found = center.inverse() * chosen.match.pose;
-  const bool at_edge = (linear < options_.correlative.linear_window_meters &&
-                        std::max(std::abs(found.x_meters), std::abs(found.y_meters)) > 0.7 * linear) ||
-                       (angular < options_.correlative.angular_window_radians &&
-                        std::abs(found.theta_radians) > 0.7 * angular);
-  if (at_edge || fits_poorly(chosen.match)) {
-    search_again(options_.correlative.linear_window_meters, options_.correlative.angular_window_radians);
-  }
-  // Logs that kept one scan a second turn past the full window (CSAIL: 78 degrees between
-  // two scans). A match turned to that window's very edge, or still fitting poorly, is
-  // searched again over the extended one.
-  const Rigid2 chosen_motion = latest.inverse() * chosen.match.pose;
-  if (std::abs(chosen_motion.theta_radians) > 0.9 * options_.correlative.angular_window_radians ||
-      fits_poorly(chosen.match)) {
-    search_again(options_.extended_linear_window_meters, options_.extended_angular_window_radians);
-  }
-  last_match_score_ = chosen.match.score;
-  return best.pose.inverse() * chosen.match.pose;
+  const CorrelativeResult chosen = MatchMotion(options_, correlative_, field_, local_map_, prepared, latest, kept_speed, dt,
+                                               last_match_score_, parallel_);
+  last_match_score_ = chosen.score;
+  return best.pose.inverse() * chosen.pose;
 }
 
 void RbpfSlam::ProcessParticle(int i, const PreparedScan& prepared, const Rigid2& increment,
@@ -422,6 +412,68 @@ void RbpfSlam::ReleaseReadings(const std::shared_ptr<const TrajectoryNode>& ance
     n->readings = {};
   }
   released_below_index_ = keep_from;
+}
+
+Rigid2 KeptSpeed(const Rigid2& before, double before_stamp_seconds, const Rigid2& after, double after_stamp_seconds,
+                 double dt) {
+  const double node_seconds = after_stamp_seconds - before_stamp_seconds;
+  if (!(node_seconds > 0.0) || !(dt < 1e3)) return Rigid2{};
+  const Rigid2 motion = before.inverse() * after;
+  const double ratio = std::min(2.0, dt / node_seconds);
+  return Rigid2{ratio * motion.x_meters, ratio * motion.y_meters, ratio * motion.theta_radians};
+}
+
+CorrelativeResult MatchMotion(const SlamOptions& options, const CorrelativeMatcher& matcher,
+                              const CorrelativeField& field, const OccupancyGrid& local_map, const PreparedScan& prepared,
+                              const Rigid2& latest, const Rigid2& kept_speed, double seconds_since_last_scan,
+                              double last_match_score, const ParallelFor& parallel) {
+  const double linear = std::min(options.correlative.linear_window_meters,
+                                 0.1 + options.max_speed_meters_per_second * seconds_since_last_scan);
+  const double angular = std::min(options.correlative.angular_window_radians,
+                                  DegreesToRadians(2.0) + options.max_turn_radians_per_second * seconds_since_last_scan);
+  auto search = [&](double linear_window, double angular_window) {
+    const bool narrow = linear_window < options.correlative.linear_window_meters;
+    const Rigid2 center = narrow ? latest * kept_speed : latest;
+    const Rigid2 expected = latest * kept_speed;
+    const double speed_weight = narrow ? options.narrow_window_velocity_penalty_per_square_meter
+                                       : options.constant_velocity_penalty_per_square_meter;
+    const std::vector<CorrelativeResult> found =
+        matcher.MatchCandidates(field, prepared, center, linear_window, angular_window, options.prior_candidates,
+                                     options.prior_separation_meters, options.prior_separation_radians, parallel, 2);
+    const HypothesisPenalties penalties{options.see_through_penalty, options.lateral_penalty_per_square_meter,
+                                        speed_weight};
+    ChosenHypothesis chosen = ChooseHypothesis(found, local_map, prepared, latest, expected, penalties);
+    if (found.empty()) chosen.match = {center, 0.0};  // nothing in the field: keep the prediction
+    return std::make_pair(chosen, center);
+  };
+  auto [chosen, center] = search(linear, angular);
+  // Searches a wider window and keeps what it finds if that is the better hypothesis.
+  auto search_again = [&, &chosen = chosen](double linear_window, double angular_window) {
+    const ChosenHypothesis wider = search(linear_window, angular_window).first;
+    if (wider.value > chosen.value) chosen = wider;
+  };
+  // A match that fits clearly worse than the last scan's may be the wrong place.
+  auto fits_poorly = [&](const CorrelativeResult& match) { return match.score < 0.85 * last_match_score; };
+  // A best match near the edge of a window narrowed by the time since the last scan may
+  // have its true optimum outside it: stamps in real logs are not always what they say (a
+  // scan stamped 50 ms after the last but turned 28 degrees). Search the full window then.
+  const Rigid2 found = center.inverse() * chosen.match.pose;
+  const bool at_edge = (linear < options.correlative.linear_window_meters &&
+                        std::max(std::abs(found.x_meters), std::abs(found.y_meters)) > 0.7 * linear) ||
+                       (angular < options.correlative.angular_window_radians &&
+                        std::abs(found.theta_radians) > 0.7 * angular);
+  if (at_edge || fits_poorly(chosen.match)) {
+    search_again(options.correlative.linear_window_meters, options.correlative.angular_window_radians);
+  }
+  // Logs that kept one scan a second turn past the full window (CSAIL: 78 degrees between
+  // two scans). A match turned to that window's very edge, or still fitting poorly, is
+  // searched again over the extended one.
+  const Rigid2 chosen_motion = latest.inverse() * chosen.match.pose;
+  if (std::abs(chosen_motion.theta_radians) > 0.9 * options.correlative.angular_window_radians ||
+      fits_poorly(chosen.match)) {
+    search_again(options.extended_linear_window_meters, options.extended_angular_window_radians);
+  }
+  return chosen.match;
 }
 
 double EffectiveSampleSize(const std::vector<double>& w) {

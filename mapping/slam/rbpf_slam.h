@@ -37,6 +37,46 @@ double EffectiveSampleSize(const std::vector<double>& normalized_weights);
 // apart through the cumulative weights; returns the index chosen for each new particle.
 std::vector<int> LowVarianceResample(const std::vector<double>& weights, double offset_fraction);
 
+// The graph back end's own options (GraphSlam; `--backend graph`).
+struct GraphSlamOptions {
+  // Front end: each reading is matched on a map of the last this many (about 7 m of travel):
+  // enough wall to hold the match, too little for drift to blur it.
+  int local_map_nodes = 30;
+  // What one front-end match is worth in the graph.
+  double sequential_sigma_meters = 0.02;
+  double sequential_sigma_radians = DegreesToRadians(0.5);
+  // With odometry the front end first searches a window around the odometry's prediction,
+  // growing with the motion (odometry errs in proportion to it), then hill-climbs.
+  double front_min_linear_window_meters = 0.1;
+  double front_window_per_meter = 0.2;
+  double front_max_linear_window_meters = 0.6;
+  double front_min_angular_window_radians = DegreesToRadians(3.0);
+  double front_window_per_radian = 0.3;
+  double front_max_angular_window_radians = DegreesToRadians(30.0);
+  // Loop closure: every this many readings, the nearest older one at least `loop_min_node_gap`
+  // readings back (older than the front end's map) within the radius is searched.
+  int loop_every_nodes = 2;
+  int loop_min_node_gap = 60;
+  double loop_search_radius_meters = 4.0;
+  int loop_neighbourhood_nodes = 10;  // the older reading and this many either side are drawn
+  // The window: this plus a share of the distance travelled since (drift grows with it), at most
+  // the maximum (branch and bound keeps a wide window affordable).
+  double loop_min_window_meters = 0.6;
+  double loop_drift_fraction = 0.05;
+  double loop_max_window_meters = 3.0;
+  double loop_angular_window_radians = DegreesToRadians(25.0);
+  double loop_field_radius_meters = 12.0;
+  // Acceptance: the correlative mean likelihood, then the share of beams the hill climb matched.
+  double loop_min_score = 0.55;
+  double loop_min_matched_fraction = 0.6;
+  // What one closure is worth, and its Cauchy scale in standard deviations: a closure that
+  // disagrees with the rest by more is outvoted instead of folding the map.
+  double loop_sigma_meters = 0.05;
+  double loop_sigma_radians = DegreesToRadians(1.0);
+  double loop_robust_scale = 2.0;
+  Status Validate() const;
+};
+
 struct SlamOptions {
   int particles = 30;
   double resolution_meters = 0.05;
@@ -94,8 +134,25 @@ struct SlamOptions {
   MotionModelOptions motion;
   ScanMatcherOptions matcher;
   CorrelativeMatcherOptions correlative;
+  GraphSlamOptions graph;
   Status Validate() const;
 };
+
+// The motion in `dt` seconds had the robot kept the speed it had from `before` to `after`
+// (for at most twice their interval; none when their stamps do not say).
+Rigid2 KeptSpeed(const Rigid2& before, double before_stamp_seconds, const Rigid2& after, double after_stamp_seconds,
+                 double dt);
+
+// Without odometry, the motion of the robot since `latest` (the estimate for the scan
+// before): the best hypothesis the correlative search finds on `field` (of `local_map`, the
+// last few readings) within `linear` x `angular` — narrowed by the time since the last scan —
+// centred on `latest` composed with `kept_speed` (the last nodes' speed), searched again over
+// the full and then the extended window when it lands at the window's edge or fits clearly
+// worse than `last_match_score`. Shared by the filter and the graph front end.
+CorrelativeResult MatchMotion(const SlamOptions& options, const CorrelativeMatcher& matcher, const CorrelativeField& field,
+                              const OccupancyGrid& local_map, const PreparedScan& prepared, const Rigid2& latest,
+                              const Rigid2& kept_speed, double seconds_since_last_scan, double last_match_score,
+                              const ParallelFor& parallel);
 
 // One processed reading on a particle's trajectory; nodes are shared between particles
 // that descend from the same ancestor, and keep their readings for re-rendering.

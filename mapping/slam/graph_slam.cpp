@@ -1,0 +1,253 @@
+#include "mapping/slam/graph_slam.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace richmap {
+namespace {
+
+Eigen::Matrix3d Information(double sigma_meters, double sigma_radians) {
+  return Eigen::Vector3d(1.0 / (sigma_meters * sigma_meters), 1.0 / (sigma_meters * sigma_meters),
+                         1.0 / (sigma_radians * sigma_radians))
+      .asDiagonal();
+}
+
+CorrelativeMatcherOptions LoopMatcherOptions(const SlamOptions& o) {
+  CorrelativeMatcherOptions c = o.correlative;
+  c.linear_window_meters = o.graph.loop_max_window_meters;
+  c.angular_window_radians = o.graph.loop_angular_window_radians;
+  c.field_radius_meters = o.graph.loop_field_radius_meters;
+  return c;
+}
+
+}  // namespace
+
+GraphSlam::GraphSlam(const SlamOptions& options, ParallelFor parallel)
+    : options_(options),
+      parallel_(std::move(parallel)),
+      matcher_([&] {
+        ScanMatcherOptions m = options.matcher;
+        m.max_usable_range_meters = options.max_usable_range_meters;
+        return m;
+      }()),
+      motion_matcher_(options.correlative),
+      loop_matcher_(LoopMatcherOptions(options)),
+      local_map_(options.resolution_meters) {
+  insertion_.max_usable_range_meters = options.max_usable_range_meters;
+}
+
+void GraphSlam::InsertIntoLocalMap(int node) {
+  InsertionOptions insertion = insertion_;
+  // Dense scans need not all their beams to draw the walls the match looks for.
+  insertion.beam_stride = std::max<int>(1, static_cast<int>(nodes_[node].scan->beam_count() / 360));
+  InsertScan(*nodes_[node].scan, graph_.poses()[node], insertion, &local_map_);
+  motion_field_stale_ = true;
+}
+
+void GraphSlam::RebuildLocalMap() {
+  const int count = static_cast<int>(nodes_.size());
+  local_map_ = OccupancyGrid(options_.resolution_meters);
+  local_map_first_ = std::max(0, count - options_.graph.local_map_nodes);
+  for (int i = local_map_first_; i < count; ++i) InsertIntoLocalMap(i);
+}
+
+StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot) {
+  if (Status s = ValidateLaserScan(scan); !s.ok()) {
+    ++statistics_.rejected;
+    return s;
+  }
+  if (options_.use_odometry && !odom_from_robot) {
+    ++statistics_.rejected;
+    return Status::Error("slam: scan at t=" + std::to_string(scan.stamp_seconds) + " has no odometry pose (use --no-odometry)");
+  }
+  ++statistics_.scans;
+  const double raw_dt = scan.stamp_seconds - last_scan_stamp_seconds_;
+  const double seconds_since_last_scan = raw_dt > 0.0 ? std::min(raw_dt, 1e3) : 1e3;
+  last_scan_stamp_seconds_ = scan.stamp_seconds;
+  const PreparedScan prepared = matcher_.Prepare(scan, options_.resolution_meters);
+
+  if (nodes_.empty()) {
+    const Rigid2 start = options_.use_odometry ? *odom_from_robot : Rigid2{};
+    graph_.AddNode(start);
+    nodes_.push_back({scan.stamp_seconds, std::make_shared<const LaserScan>(scan), 0.0});
+    scan_bytes_ += sizeof(LaserScan) + scan.range_meters.size() * sizeof(float) * 2;
+    odometry_at_node_ = odom_from_robot.value_or(Rigid2{});
+    first_position_meters_ = start.translation();
+    odometry_restarted_ = false;
+    latest_node_from_robot_ = Rigid2{};
+    RebuildLocalMap();
+    ++statistics_.processed;
+    return true;
+  }
+
+  const int last = static_cast<int>(nodes_.size()) - 1;
+  const Rigid2 last_pose = graph_.poses()[last];
+  if (options_.use_odometry && odometry_restarted_) {
+    odometry_at_node_ = *odom_from_robot * latest_node_from_robot_.inverse();
+    odometry_restarted_ = false;
+  }
+  Rigid2 increment;
+  if (options_.use_odometry) {
+    increment = odometry_at_node_.inverse() * *odom_from_robot;
+  } else {
+    const Rigid2 latest = last_pose * latest_node_from_robot_;
+    if (motion_field_stale_ || motion_field_.empty() ||
+        (motion_field_.center_meters - latest.translation()).norm() > 0.25 * options_.correlative.field_radius_meters) {
+      motion_field_ = motion_matcher_.BuildField(local_map_, latest.translation());
+      motion_field_stale_ = false;
+    }
+    Rigid2 kept_speed;
+    if (last > 0) {
+      kept_speed = KeptSpeed(graph_.poses()[last - 1], nodes_[last - 1].stamp_seconds, last_pose, nodes_[last].stamp_seconds,
+                             seconds_since_last_scan);
+    }
+    const CorrelativeResult chosen = MatchMotion(options_, motion_matcher_, motion_field_, local_map_, prepared, latest,
+                                                 kept_speed, seconds_since_last_scan, last_match_score_, parallel_);
+    last_match_score_ = chosen.score;
+    increment = last_pose.inverse() * chosen.pose;
+  }
+  const Eigen::Vector2d position = (last_pose * increment).translation();
+  const double from_start = (position - first_position_meters_).norm();
+  if (!(from_start <= options_.max_map_radius_meters)) {
+    ++statistics_.rejected;
+    ++statistics_.beyond_limits;
+    char buffer[200];
+    std::snprintf(buffer, sizeof(buffer),
+                  "slam: scan at t=%.6f: its pose is %.6g m from the map's first pose, beyond slam.max_map_radius_meters = %g",
+                  scan.stamp_seconds, from_start, options_.max_map_radius_meters);
+    return Status::Error(buffer);
+  }
+  if (statistics_.map_megabytes >= options_.max_map_megabytes) {
+    ++statistics_.rejected;
+    ++statistics_.beyond_limits;
+    char buffer[200];
+    std::snprintf(buffer, sizeof(buffer),
+                  "slam: scan at t=%.6f: the graph keeps %.0f MB of readings, at slam.max_map_megabytes = %g: the map no longer grows",
+                  scan.stamp_seconds, statistics_.map_megabytes, options_.max_map_megabytes);
+    return Status::Error(buffer);
+  }
+  latest_node_from_robot_ = increment;
+  const double moved = std::hypot(increment.x_meters, increment.y_meters);
+  if (moved < options_.linear_update_meters && std::abs(increment.theta_radians) < options_.angular_update_radians) {
+    return false;
+  }
+
+  // Front end: the scan on the map of the last readings, from the prior. With odometry, a
+  // correlative search around it first: a log that keeps one scan a second (CSAIL) turns tens
+  // of degrees between two, and its odometry is off by more than a hill climb can recover.
+  Rigid2 prior = last_pose * increment;
+  if (options_.use_odometry) {
+    const GraphSlamOptions& g = options_.graph;
+    const double turn = std::abs(increment.theta_radians);
+    const double linear = std::min(g.front_max_linear_window_meters,
+                                   g.front_min_linear_window_meters + g.front_window_per_meter * moved);
+    const double angular = std::min(g.front_max_angular_window_radians,
+                                    g.front_min_angular_window_radians + g.front_window_per_radian * turn);
+    if (motion_field_stale_ || motion_field_.empty() ||
+        (motion_field_.center_meters - prior.translation()).norm() > 0.25 * options_.correlative.field_radius_meters) {
+      motion_field_ = motion_matcher_.BuildField(local_map_, prior.translation());
+      motion_field_stale_ = false;
+    }
+    const std::vector<CorrelativeResult> found =
+        motion_matcher_.MatchCandidates(motion_field_, prepared, prior, linear, angular, 1, 0.0, 0.0, parallel_, 2);
+    if (!found.empty()) prior = found.front().pose;
+  }
+  const MatchResult match = matcher_.Optimize(local_map_, prepared, prior);
+  const bool trusted = !prepared.endpoints.empty() &&
+                       match.matched_beams >= options_.min_matched_fraction * prepared.endpoints.size();
+  const Rigid2 pose = trusted ? match.pose : prior;
+  const int node = graph_.AddNode(pose);
+  nodes_.push_back({scan.stamp_seconds, std::make_shared<const LaserScan>(scan),
+                    nodes_[last].path_meters + (pose.translation() - last_pose.translation()).norm()});
+  scan_bytes_ += sizeof(LaserScan) + scan.range_meters.size() * sizeof(float) * 2;
+  statistics_.map_megabytes = scan_bytes_ / (1024.0 * 1024.0);
+  PoseGraphEdge edge;
+  edge.from = last;
+  edge.to = node;
+  edge.from_to = last_pose.inverse() * pose;
+  // An untrusted match leaves only the prior: worth far less than a match.
+  edge.information = trusted ? Information(options_.graph.sequential_sigma_meters, options_.graph.sequential_sigma_radians)
+                             : Information(0.2, DegreesToRadians(5.0));
+  graph_.AddEdge(edge);
+  if (odom_from_robot) odometry_at_node_ = *odom_from_robot;
+  latest_node_from_robot_ = Rigid2{};
+  ++statistics_.processed;
+
+  if (node % options_.graph.loop_every_nodes == 0) TryLoopClosure(node, prepared);
+  if (closures_since_optimization_ > 0) {
+    OptimizeGraph();
+  } else if (node - local_map_first_ >= 2 * options_.graph.local_map_nodes) {
+    RebuildLocalMap();
+  } else {
+    InsertIntoLocalMap(node);
+  }
+  return true;
+}
+
+void GraphSlam::TryLoopClosure(int node, const PreparedScan& prepared) {
+  const GraphSlamOptions& g = options_.graph;
+  const std::vector<Rigid2>& poses = graph_.poses();
+  const Rigid2& here = poses[node];
+  // The nearest older reading by the current estimate, older than the front end's map.
+  const int newest_candidate = std::min(node - g.loop_min_node_gap, local_map_first_ - 1);
+  int nearest = -1;
+  double nearest_distance = g.loop_search_radius_meters;
+  for (int j = 0; j <= newest_candidate; ++j) {
+    const double d = (poses[j].translation() - here.translation()).norm();
+    if (d <= nearest_distance) {
+      nearest_distance = d;
+      nearest = j;
+    }
+  }
+  if (nearest < 0) return;
+  ++statistics_.loop_searches;
+  OccupancyGrid neighbourhood(options_.resolution_meters);
+  InsertionOptions insertion = insertion_;
+  const int first = std::max(0, nearest - g.loop_neighbourhood_nodes);
+  const int end = std::min(newest_candidate, nearest + g.loop_neighbourhood_nodes);
+  for (int j = first; j <= end; ++j) {
+    insertion.beam_stride = std::max<int>(1, static_cast<int>(nodes_[j].scan->beam_count() / 360));
+    InsertScan(*nodes_[j].scan, poses[j], insertion, &neighbourhood);
+  }
+  const double travelled = nodes_[node].path_meters - nodes_[nearest].path_meters;
+  const double window = std::clamp(g.loop_min_window_meters + g.loop_drift_fraction * travelled, g.loop_min_window_meters,
+                                   g.loop_max_window_meters);
+  const CorrelativeField field = loop_matcher_.BuildField(neighbourhood, here.translation());
+  const std::vector<CorrelativeResult> found = loop_matcher_.MatchCandidates(
+      field, prepared, here, window, g.loop_angular_window_radians, 1, 0.0, 0.0, parallel_, 2);
+  if (found.empty() || found.front().score < g.loop_min_score) return;
+  const MatchResult refined = matcher_.Optimize(neighbourhood, prepared, found.front().pose);
+  if (prepared.endpoints.empty() ||
+      refined.matched_beams < g.loop_min_matched_fraction * static_cast<double>(prepared.endpoints.size())) {
+    return;
+  }
+  PoseGraphEdge edge;
+  edge.from = nearest;
+  edge.to = node;
+  edge.from_to = poses[nearest].inverse() * refined.pose;
+  edge.information = Information(g.loop_sigma_meters, g.loop_sigma_radians);
+  edge.robust_scale = g.loop_robust_scale;
+  graph_.AddEdge(edge);
+  ++statistics_.loop_closures;
+  ++closures_since_optimization_;
+}
+
+void GraphSlam::OptimizeGraph() {
+  graph_.Optimize();
+  ++statistics_.optimizations;
+  closures_since_optimization_ = 0;
+  RebuildLocalMap();
+}
+
+void GraphSlam::Finish() {
+  if (statistics_.loop_closures > 0) OptimizeGraph();
+}
+
+OccupancyGrid GraphSlam::Map() const {
+  OccupancyGrid grid(options_.resolution_meters);
+  for (std::size_t i = 0; i < nodes_.size(); ++i) InsertScan(*nodes_[i].scan, graph_.poses()[i], insertion_, &grid);
+  return grid;
+}
+
+}  // namespace richmap

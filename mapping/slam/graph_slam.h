@@ -1,0 +1,100 @@
+#pragma once
+// GraphSlam: one trajectory, corrected by closing loops — graph SLAM as Karto and
+// Cartographer do it, on our own matchers.
+//   Front end. Each processed reading (the same 0.25 m / 10 degree rule as the filter) is
+//   hill-climbed onto a map of the last `local_map_nodes` readings, from the odometry
+//   increment or, without odometry, from the correlative search the filter also uses
+//   (MatchMotion). The match joins it to the reading before by an edge.
+//   Loop closure. Every `loop_every_nodes` readings, the nearest older reading (by the current
+//   estimate, at least `loop_min_node_gap` readings back, within `loop_search_radius_meters`)
+//   and its neighbours are drawn into a map; the new scan is searched on it by the
+//   branch-and-bound correlative matcher over a window that grows with the distance travelled
+//   since (drift grows with it), then hill-climbed. A match that fits well enough becomes an
+//   edge with a Cauchy loss, and the pose graph is optimised (PoseGraph).
+//   The map is drawn from the corrected poses (Map()).
+// Pure: no threads of its own; the correlative search runs through the caller's ParallelFor.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "mapping/common/parallel_for.h"
+#include "mapping/grid/occupancy_grid.h"
+#include "mapping/sensor/laser_scan.h"
+#include "mapping/slam/correlative_matcher.h"
+#include "mapping/slam/pose_graph.h"
+#include "mapping/slam/rbpf_slam.h"
+#include "mapping/slam/scan_matcher.h"
+
+namespace richmap {
+
+struct GraphSlamStatistics {
+  int scans = 0;
+  int processed = 0;
+  int rejected = 0;
+  int beyond_limits = 0;
+  int loop_searches = 0;       // older neighbourhoods searched for the new scan
+  int loop_closures = 0;       // searches that became an edge
+  int optimizations = 0;
+  double map_megabytes = 0.0;  // the scans kept for drawing and loop closure
+};
+
+class GraphSlam {
+ public:
+  // `options` (the shared SLAM options; `graph` holds this back end's own) must have passed
+  // Validate().
+  explicit GraphSlam(const SlamOptions& options, ParallelFor parallel = SequentialFor);
+
+  // As RbpfSlam::AddScan.
+  StatusOr<bool> AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot);
+  void RestartOdometry() { odometry_restarted_ = true; }
+
+  const GraphSlamStatistics& statistics() const { return statistics_; }
+  int latest_node_index() const { return static_cast<int>(nodes_.size()) - 1; }
+  const Rigid2& latest_node_from_robot() const { return latest_node_from_robot_; }
+  int last_processed_node_index() const { return static_cast<int>(nodes_.size()) - 1; }
+  const Rigid2& odometry_at_last_processed_node() const { return odometry_at_node_; }
+
+  // Closes what loops the last readings still can and optimises once more.
+  void Finish();
+  // Poses of the processed readings, corrected, by node index.
+  std::vector<Rigid2> BestTrajectory() const { return graph_.poses(); }
+  // The occupancy grid drawn from every reading at its corrected pose.
+  OccupancyGrid Map() const;
+
+ private:
+  struct Node {
+    double stamp_seconds = 0.0;
+    std::shared_ptr<const LaserScan> scan;
+    double path_meters = 0.0;  // distance travelled from the first node, along the estimate
+  };
+  void RebuildLocalMap();
+  void InsertIntoLocalMap(int node);
+  void TryLoopClosure(int node, const PreparedScan& prepared);
+  void OptimizeGraph();
+
+  SlamOptions options_;
+  ParallelFor parallel_;
+  ScanMatcher matcher_;
+  CorrelativeMatcher motion_matcher_;
+  CorrelativeMatcher loop_matcher_;
+  InsertionOptions insertion_;
+  PoseGraph graph_;
+  std::vector<Node> nodes_;
+  GraphSlamStatistics statistics_;
+  bool odometry_restarted_ = false;
+  Rigid2 odometry_at_node_;
+  Rigid2 latest_node_from_robot_;
+  double last_scan_stamp_seconds_ = 0.0;
+  Eigen::Vector2d first_position_meters_ = Eigen::Vector2d::Zero();
+  // The front end's map: readings from local_map_first_ on, at their estimates when inserted.
+  OccupancyGrid local_map_;
+  int local_map_first_ = 0;
+  CorrelativeField motion_field_;  // without odometry, of local_map_
+  bool motion_field_stale_ = true;
+  double last_match_score_ = 0.0;
+  int closures_since_optimization_ = 0;
+  double scan_bytes_ = 0.0;
+};
+
+}  // namespace richmap
