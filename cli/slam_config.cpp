@@ -75,6 +75,7 @@ void Fields(B& b, SlamOptions* o) {
     g.Bind("front_min_angular_window_radians", &o->graph.front_min_angular_window_radians);
     g.Bind("front_window_per_radian", &o->graph.front_window_per_radian);
     g.Bind("front_max_angular_window_radians", &o->graph.front_max_angular_window_radians);
+    g.Bind("front_field_radius_meters", &o->graph.front_field_radius_meters);
     g.Bind("loop_every_nodes", &o->graph.loop_every_nodes);
     g.Bind("loop_min_node_gap", &o->graph.loop_min_node_gap);
     g.Bind("loop_search_radius_meters", &o->graph.loop_search_radius_meters);
@@ -86,9 +87,13 @@ void Fields(B& b, SlamOptions* o) {
     g.Bind("loop_field_radius_meters", &o->graph.loop_field_radius_meters);
     g.Bind("loop_min_score", &o->graph.loop_min_score);
     g.Bind("loop_min_matched_fraction", &o->graph.loop_min_matched_fraction);
+    g.Bind("loop_confirm_within_nodes", &o->graph.loop_confirm_within_nodes);
+    g.Bind("loop_confirm_meters", &o->graph.loop_confirm_meters);
+    g.Bind("loop_confirm_radians", &o->graph.loop_confirm_radians);
     g.Bind("loop_sigma_meters", &o->graph.loop_sigma_meters);
     g.Bind("loop_sigma_radians", &o->graph.loop_sigma_radians);
     g.Bind("loop_robust_scale", &o->graph.loop_robust_scale);
+    g.Bind("optimize_every_nodes", &o->graph.optimize_every_nodes);
   }
 }
 

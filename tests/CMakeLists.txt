@@ -38,7 +38,8 @@ richmap_test(mapping_tests
   LIBS richmap_mapping opencv_calib3d)
 
 richmap_test(slam_simulation_tests
-  SOURCES mapping/slam/slam_simulation_test.cpp mapping/fusion/beam_projector_test.cpp
+  SOURCES mapping/slam/slam_simulation_test.cpp mapping/slam/graph_slam_simulation_test.cpp
+          mapping/fusion/beam_projector_test.cpp
           mapping/fusion/rich_map_simulation_test.cpp
           mapping/detection/object_detector_test.cpp
           mapping/fusion/object_map_simulation_test.cpp

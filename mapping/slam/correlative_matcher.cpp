@@ -81,18 +81,15 @@ CorrelativeField CorrelativeMatcher::BuildField(const OccupancyGrid& grid, const
   }
   field.levels.push_back(likelihood);
   for (int d = 1; d <= options_.pyramid_depth; ++d) {
+    // Level d holds at (x, y) the maximum of level d-1 over (x, y), (x+h, y), (x, y+h) and
+    // (x+h, y+h), h = 2^(d-1): a dilation by those four offsets, anchored at the first;
+    // outside the field counts as nothing (dilate's default border).
     const int half = 1 << (d - 1);
-    const cv::Mat& previous = field.levels.back();
-    cv::Mat next = previous.clone();
-    for (int y = 0; y < size; ++y) {
-      for (int x = 0; x < size; ++x) {
-        float m = previous.at<float>(y, x);
-        if (x + half < size) m = std::max(m, previous.at<float>(y, x + half));
-        if (y + half < size) m = std::max(m, previous.at<float>(y + half, x));
-        if (x + half < size && y + half < size) m = std::max(m, previous.at<float>(y + half, x + half));
-        next.at<float>(y, x) = m;
-      }
-    }
+    cv::Mat kernel = cv::Mat::zeros(half + 1, half + 1, CV_8U);
+    kernel.at<std::uint8_t>(0, 0) = kernel.at<std::uint8_t>(0, half) = kernel.at<std::uint8_t>(half, 0) =
+        kernel.at<std::uint8_t>(half, half) = 1;
+    cv::Mat next;
+    cv::dilate(field.levels.back(), next, kernel, cv::Point(0, 0));
     field.levels.push_back(next);
   }
   return field;

@@ -13,6 +13,18 @@ Eigen::Matrix3d Information(double sigma_meters, double sigma_radians) {
       .asDiagonal();
 }
 
+// With odometry the front end searches a small window: a small field around the robot does.
+// Without, MatchMotion searches the correlative options' full and extended windows.
+CorrelativeMatcherOptions FrontMatcherOptions(const SlamOptions& o) {
+  CorrelativeMatcherOptions c = o.correlative;
+  if (o.use_odometry) {
+    c.linear_window_meters = o.graph.front_max_linear_window_meters;
+    c.angular_window_radians = o.graph.front_max_angular_window_radians;
+    c.field_radius_meters = o.graph.front_field_radius_meters;
+  }
+  return c;
+}
+
 CorrelativeMatcherOptions LoopMatcherOptions(const SlamOptions& o) {
   CorrelativeMatcherOptions c = o.correlative;
   c.linear_window_meters = o.graph.loop_max_window_meters;
@@ -31,7 +43,7 @@ GraphSlam::GraphSlam(const SlamOptions& options, ParallelFor parallel)
         m.max_usable_range_meters = options.max_usable_range_meters;
         return m;
       }()),
-      motion_matcher_(options.correlative),
+      motion_matcher_(FrontMatcherOptions(options)),
       loop_matcher_(LoopMatcherOptions(options)),
       local_map_(options.resolution_meters) {
   insertion_.max_usable_range_meters = options.max_usable_range_meters;
@@ -145,7 +157,7 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
     const double angular = std::min(g.front_max_angular_window_radians,
                                     g.front_min_angular_window_radians + g.front_window_per_radian * turn);
     if (motion_field_stale_ || motion_field_.empty() ||
-        (motion_field_.center_meters - prior.translation()).norm() > 0.25 * options_.correlative.field_radius_meters) {
+        (motion_field_.center_meters - prior.translation()).norm() > 0.25 * g.front_field_radius_meters) {
       motion_field_ = motion_matcher_.BuildField(local_map_, prior.translation());
       motion_field_stale_ = false;
     }
@@ -175,7 +187,7 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   ++statistics_.processed;
 
   if (node % options_.graph.loop_every_nodes == 0) TryLoopClosure(node, prepared);
-  if (closures_since_optimization_ > 0) {
+  if (closures_since_optimization_ > 0 && node - last_optimized_node_ >= options_.graph.optimize_every_nodes) {
     OptimizeGraph();
   } else if (node - local_map_first_ >= 2 * options_.graph.local_map_nodes) {
     RebuildLocalMap();
@@ -228,20 +240,41 @@ void GraphSlam::TryLoopClosure(int node, const PreparedScan& prepared) {
   edge.from_to = poses[nearest].inverse() * refined.pose;
   edge.information = Information(g.loop_sigma_meters, g.loop_sigma_radians);
   edge.robust_scale = g.loop_robust_scale;
+  // A closure is taken only once a second one, a few readings on, agrees with it: the two
+  // matched poses must stand to each other as the front end says the two readings do (it is
+  // right over a few metres). A false match — a corridor a metre off, a room like another —
+  // seldom repeats the same way.
+  bool agrees = g.loop_confirm_within_nodes == 0;  // 0: every closure is taken as found
+  if (!agrees && pending_closure_.has_value() && node - pending_closure_->edge.to <= g.loop_confirm_within_nodes) {
+    const Rigid2 by_front_end = pending_closure_->estimate.inverse() * here;
+    const Rigid2 by_matches = pending_closure_->matched.inverse() * refined.pose;
+    const Rigid2 disagreement = by_front_end.inverse() * by_matches;
+    agrees = disagreement.translation().norm() <= g.loop_confirm_meters &&
+             std::abs(disagreement.theta_radians) <= g.loop_confirm_radians;
+  }
+  if (!agrees) {
+    pending_closure_ = PendingClosure{edge, here, refined.pose};
+    return;
+  }
+  // The first of the pair may already be in the graph (confirmed by the one before it).
+  const bool first_pending = pending_closure_.has_value() && !pending_closure_->added && g.loop_confirm_within_nodes > 0;
+  if (first_pending) graph_.AddEdge(pending_closure_->edge);
   graph_.AddEdge(edge);
-  ++statistics_.loop_closures;
+  statistics_.loop_closures += first_pending ? 2 : 1;
+  pending_closure_ = PendingClosure{edge, here, refined.pose, true};
   ++closures_since_optimization_;
 }
 
 void GraphSlam::OptimizeGraph() {
   graph_.Optimize();
   ++statistics_.optimizations;
+  last_optimized_node_ = static_cast<int>(nodes_.size()) - 1;
   closures_since_optimization_ = 0;
   RebuildLocalMap();
 }
 
 void GraphSlam::Finish() {
-  if (statistics_.loop_closures > 0) OptimizeGraph();
+  if (closures_since_optimization_ > 0) OptimizeGraph();
 }
 
 OccupancyGrid GraphSlam::Map() const {

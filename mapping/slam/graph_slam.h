@@ -34,7 +34,7 @@ struct GraphSlamStatistics {
   int rejected = 0;
   int beyond_limits = 0;
   int loop_searches = 0;       // older neighbourhoods searched for the new scan
-  int loop_closures = 0;       // searches that became an edge
+  int loop_closures = 0;       // searches that became an edge (confirmed by the next)
   int optimizations = 0;
   double map_megabytes = 0.0;  // the scans kept for drawing and loop closure
 };
@@ -93,7 +93,16 @@ class GraphSlam {
   CorrelativeField motion_field_;  // without odometry, of local_map_
   bool motion_field_stale_ = true;
   double last_match_score_ = 0.0;
+  // The last closure found, waiting for one that agrees (or already in the graph).
+  struct PendingClosure {
+    PoseGraphEdge edge;
+    Rigid2 estimate;  // the node's pose when searched
+    Rigid2 matched;   // where the match put it
+    bool added = false;
+  };
+  std::optional<PendingClosure> pending_closure_;
   int closures_since_optimization_ = 0;
+  int last_optimized_node_ = 0;
   double scan_bytes_ = 0.0;
 };
 

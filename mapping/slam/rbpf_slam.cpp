@@ -7,7 +7,17 @@
 
 #include <Eigen/Cholesky>
 
+#include "mapping/common/block_pool.h"
+
 namespace richmap {
+namespace {
+
+// Nodes come from a pool of their own (block_pool.h: why).
+std::shared_ptr<const TrajectoryNode> MakeNode(TrajectoryNode node) {
+  return std::allocate_shared<TrajectoryNode>(PoolAllocator<TrajectoryNode>{}, std::move(node));
+}
+
+}  // namespace
 
 Status SlamOptions::Validate() const {
   if (particles < 1 || particles > 1000) return Status::Error("slam.particles: must be 1..1000");
@@ -56,6 +66,13 @@ Status GraphSlamOptions::Validate() const {
       !(front_window_per_meter >= 0.0) || !(front_window_per_radian >= 0.0)) {
     return Status::Error("slam.graph.front_*_window_*: need 0 < min <= max (<= 5 m, <= pi) and growth >= 0");
   }
+  if (!(front_field_radius_meters >= 2.0 && front_field_radius_meters <= 100.0)) {
+    return Status::Error("slam.graph.front_field_radius_meters: must be in [2, 100]");
+  }
+  if (loop_confirm_within_nodes < 0 || !(loop_confirm_meters >= 0.0) || !(loop_confirm_radians >= 0.0)) {
+    return Status::Error("slam.graph.loop_confirm_*: within >= 0 readings (0: no confirmation), meters and radians >= 0");
+  }
+  if (optimize_every_nodes < 1) return Status::Error("slam.graph.optimize_every_nodes: must be >= 1");
   if (loop_every_nodes < 1) return Status::Error("slam.graph.loop_every_nodes: must be >= 1");
   if (loop_min_node_gap < 1) return Status::Error("slam.graph.loop_min_node_gap: must be >= 1");
   if (!(loop_search_radius_meters >= 0.0 && loop_search_radius_meters <= 50.0)) {
@@ -149,7 +166,7 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
     const Rigid2 start = options_.use_odometry ? *odom_from_robot : Rigid2{};
     OccupancyGrid grid(options_.resolution_meters);
     InsertScan(scan, start, insertion_, &grid);
-    auto node = std::make_shared<const TrajectoryNode>(TrajectoryNode{0, scan.stamp_seconds, start, shared_scan, readings, nullptr});
+    auto node = MakeNode(TrajectoryNode{0, scan.stamp_seconds, start, shared_scan, readings, nullptr});
     const double uniform = -std::log(static_cast<double>(particle_count()));
     for (Particle& p : particles_) p = Particle{start, uniform, grid, node};
     statistics_.last_neff = particle_count();
@@ -244,7 +261,7 @@ Status RbpfSlam::Resume(const OccupancyGrid& grid, const std::vector<SavedNode>&
   }
   std::shared_ptr<const TrajectoryNode> node;
   for (std::size_t i = 0; i < trajectory.size(); ++i) {
-    node = std::make_shared<const TrajectoryNode>(
+    node = MakeNode(
         TrajectoryNode{static_cast<int>(i), trajectory[i].stamp_seconds, trajectory[i].pose, nullptr, {}, node});
   }
   const double uniform = -std::log(static_cast<double>(particle_count()));
@@ -363,7 +380,7 @@ void RbpfSlam::ProcessParticle(int i, const PreparedScan& prepared, const Rigid2
   }
   p.pose = pose;
   InsertScan(*scan, pose, insertion_, &p.grid);
-  p.node = std::make_shared<const TrajectoryNode>(TrajectoryNode{node_index, scan->stamp_seconds, pose, scan, readings, p.node});
+  p.node = MakeNode(TrajectoryNode{node_index, scan->stamp_seconds, pose, scan, readings, p.node});
 }
 
 double RbpfSlam::MapMegabytes() const {

@@ -47,12 +47,15 @@ struct GraphSlamOptions {
   double sequential_sigma_radians = DegreesToRadians(0.5);
   // With odometry the front end first searches a window around the odometry's prediction,
   // growing with the motion (odometry errs in proportion to it), then hill-climbs.
-  double front_min_linear_window_meters = 0.1;
-  double front_window_per_meter = 0.2;
+  // A narrow window where the robot moved little (a 40 Hz laser): along a corridor the walls
+  // cannot say where it is, and a wide search would pick any place along it.
+  double front_min_linear_window_meters = 0.03;
+  double front_window_per_meter = 0.25;
   double front_max_linear_window_meters = 0.6;
-  double front_min_angular_window_radians = DegreesToRadians(3.0);
+  double front_min_angular_window_radians = DegreesToRadians(1.0);
   double front_window_per_radian = 0.3;
   double front_max_angular_window_radians = DegreesToRadians(30.0);
+  double front_field_radius_meters = 10.0;  // scan points farther from the robot are not searched with
   // Loop closure: every this many readings, the nearest older one at least `loop_min_node_gap`
   // readings back (older than the front end's map) within the radius is searched.
   int loop_every_nodes = 2;
@@ -69,11 +72,19 @@ struct GraphSlamOptions {
   // Acceptance: the correlative mean likelihood, then the share of beams the hill climb matched.
   double loop_min_score = 0.55;
   double loop_min_matched_fraction = 0.6;
+  // ... and a second closure within this many readings (0: none needed) whose matched pose
+  // stands to the first's as the front end says: within these.
+  int loop_confirm_within_nodes = 8;
+  double loop_confirm_meters = 0.15;
+  double loop_confirm_radians = DegreesToRadians(3.0);
   // What one closure is worth, and its Cauchy scale in standard deviations: a closure that
   // disagrees with the rest by more is outvoted instead of folding the map.
   double loop_sigma_meters = 0.05;
   double loop_sigma_radians = DegreesToRadians(1.0);
   double loop_robust_scale = 2.0;
+  // The graph is optimised once closures were added and this many readings passed since the
+  // last optimisation: closures come in runs as a loop is re-entered, one solve serves the run.
+  int optimize_every_nodes = 10;
   Status Validate() const;
 };
 

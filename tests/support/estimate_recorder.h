@@ -15,12 +15,15 @@ namespace richmap::testing {
 class EstimateRecorder {
  public:
   // Call right after slam.AddScan(scan).
-  void Record(double stamp_seconds, const Rigid2& true_pose, const RbpfSlam& slam) {
+  // `Slam`: RbpfSlam or GraphSlam.
+  template <typename Slam>
+  void Record(double stamp_seconds, const Rigid2& true_pose, const Slam& slam) {
     truth_.push_back({stamp_seconds, true_pose});
     estimates_.push_back({slam.latest_node_index(), slam.latest_node_from_robot()});
   }
 
-  std::vector<StampedPose> Estimate(const RbpfSlam& slam) const {
+  template <typename Slam>
+  std::vector<StampedPose> Estimate(const Slam& slam) const {
     const std::vector<Rigid2> nodes = slam.BestTrajectory();
     std::vector<StampedPose> estimate;
     for (std::size_t i = 0; i < truth_.size(); ++i) {
@@ -29,7 +32,8 @@ class EstimateRecorder {
     return estimate;
   }
 
-  AbsoluteResult Absolute(const RbpfSlam& slam) const { return EvaluateAbsolute(Estimate(slam), truth_, 1e-6); }
+  template <typename Slam>
+  AbsoluteResult Absolute(const Slam& slam) const { return EvaluateAbsolute(Estimate(slam), truth_, 1e-6); }
 
   // The estimate against the truth in the frame of the first pose, where both start at the
   // origin, without alignment: the error along each axis of that frame, as the robot
@@ -39,7 +43,8 @@ class EstimateRecorder {
     double max_across_meters = 0.0;
     double max_heading_degrees = 0.0;
   };
-  AxisErrors FromStart(const RbpfSlam& slam) const {
+  template <typename Slam>
+  AxisErrors FromStart(const Slam& slam) const {
     AxisErrors errors;
     const std::vector<StampedPose> estimate = Estimate(slam);
     if (estimate.empty()) return errors;

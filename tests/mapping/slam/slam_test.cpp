@@ -96,6 +96,29 @@ LaserScan CorridorScan(const Rigid2& pose) {
   return scan;
 }
 
+TEST_CASE("Each level of the correlative pyramid bounds the 2^d block below it", "[mapping][slam]") {
+  OccupancyGrid grid(0.05);
+  for (double x : {-4.0, -3.0, -2.0}) InsertScan(CorridorScan(Rigid2{x, 0, 0}), Rigid2{x, 0, 0}, {}, &grid);
+  const CorrelativeField field = CorrelativeMatcher{CorrelativeMatcherOptions{}}.BuildField(grid, Eigen::Vector2d(-2, 0));
+  REQUIRE(field.levels.size() == 5);
+  const cv::Mat& base = field.levels[0];
+  int checked = 0;
+  for (int d = 1; d < 5; ++d) {
+    const int block = 1 << d;
+    for (int y = 0; y < base.rows; y += 37) {
+      for (int x = 0; x < base.cols; x += 41) {
+        float expected = -1e30f;
+        for (int dy = 0; dy < block && y + dy < base.rows; ++dy) {
+          for (int dx = 0; dx < block && x + dx < base.cols; ++dx) expected = std::max(expected, base.at<float>(y + dy, x + dx));
+        }
+        CHECK(field.levels[d].at<float>(y, x) == expected);
+        ++checked;
+      }
+    }
+  }
+  CHECK(checked > 100);
+}
+
 TEST_CASE("CorrelativeMatcher lists distinct hypotheses best first, and a split search finds the same best", "[mapping][slam]") {
   OccupancyGrid grid(0.05);
   for (double x : {-4.0, -3.0, -2.0}) InsertScan(CorridorScan(Rigid2{x, 0, 0}), Rigid2{x, 0, 0}, {}, &grid);
