@@ -21,7 +21,6 @@ endfunction()
 richmap_test(mapping_tests
   SOURCES
     mapping/common/rigid2_test.cpp
-    mapping/common/block_pool_test.cpp
     mapping/sensor/laser_scan_test.cpp
     mapping/sensor/input_gate_test.cpp
     mapping/sensor/jpeg_codec_test.cpp

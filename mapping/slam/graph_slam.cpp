@@ -121,23 +121,10 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   }
   const Eigen::Vector2d position = (last_pose * increment).translation();
   const double from_start = (position - first_position_meters_).norm();
-  if (!(from_start <= options_.max_map_radius_meters)) {
+  if (Status s = CheckMapLimits(options_, scan.stamp_seconds, from_start, statistics_.map_megabytes, "the graph keeps"); !s.ok()) {
     ++statistics_.rejected;
     ++statistics_.beyond_limits;
-    char buffer[200];
-    std::snprintf(buffer, sizeof(buffer),
-                  "slam: scan at t=%.6f: its pose is %.6g m from the map's first pose, beyond slam.max_map_radius_meters = %g",
-                  scan.stamp_seconds, from_start, options_.max_map_radius_meters);
-    return Status::Error(buffer);
-  }
-  if (statistics_.map_megabytes >= options_.max_map_megabytes) {
-    ++statistics_.rejected;
-    ++statistics_.beyond_limits;
-    char buffer[200];
-    std::snprintf(buffer, sizeof(buffer),
-                  "slam: scan at t=%.6f: the graph keeps %.0f MB of readings, at slam.max_map_megabytes = %g: the map no longer grows",
-                  scan.stamp_seconds, statistics_.map_megabytes, options_.max_map_megabytes);
-    return Status::Error(buffer);
+    return s;
   }
   latest_node_from_robot_ = increment;
   const double moved = std::hypot(increment.x_meters, increment.y_meters);

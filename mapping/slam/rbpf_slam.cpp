@@ -7,14 +7,11 @@
 
 #include <Eigen/Cholesky>
 
-#include "mapping/common/block_pool.h"
-
 namespace richmap {
 namespace {
 
-// Nodes come from a pool of their own (block_pool.h: why).
 std::shared_ptr<const TrajectoryNode> MakeNode(TrajectoryNode node) {
-  return std::allocate_shared<TrajectoryNode>(PoolAllocator<TrajectoryNode>{}, std::move(node));
+  return std::make_shared<const TrajectoryNode>(std::move(node));
 }
 
 }  // namespace
@@ -198,23 +195,10 @@ StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigi
   // before any grid grows for it.
   const Eigen::Vector2d position = (best.pose * increment).translation();
   const double from_start = (position - first_position_meters_).norm();
-  if (!(from_start <= options_.max_map_radius_meters)) {
+  if (Status s = CheckMapLimits(options_, scan.stamp_seconds, from_start, statistics_.map_megabytes, "the maps hold"); !s.ok()) {
     ++statistics_.rejected;
     ++statistics_.beyond_limits;
-    char buffer[200];
-    std::snprintf(buffer, sizeof(buffer),
-                  "slam: scan at t=%.6f: its pose is %.6g m from the map's first pose, beyond slam.max_map_radius_meters = %g",
-                  scan.stamp_seconds, from_start, options_.max_map_radius_meters);
-    return Status::Error(buffer);
-  }
-  if (statistics_.map_megabytes >= options_.max_map_megabytes) {
-    ++statistics_.rejected;
-    ++statistics_.beyond_limits;
-    char buffer[200];
-    std::snprintf(buffer, sizeof(buffer),
-                  "slam: scan at t=%.6f: the maps hold %.0f MB, at slam.max_map_megabytes = %g: the map no longer grows",
-                  scan.stamp_seconds, statistics_.map_megabytes, options_.max_map_megabytes);
-    return Status::Error(buffer);
+    return s;
   }
   latest_node_index_ = best.node->index;
   latest_node_from_robot_ = increment;
@@ -429,6 +413,23 @@ void RbpfSlam::ReleaseReadings(const std::shared_ptr<const TrajectoryNode>& ance
     n->readings = {};
   }
   released_below_index_ = keep_from;
+}
+
+Status CheckMapLimits(const SlamOptions& options, double stamp_seconds, double meters_from_first_pose, double map_megabytes,
+                      const char* what_holds) {
+  char buffer[200];
+  if (!(meters_from_first_pose <= options.max_map_radius_meters)) {
+    std::snprintf(buffer, sizeof(buffer),
+                  "slam: scan at t=%.6f: its pose is %.6g m from the map's first pose, beyond slam.max_map_radius_meters = %g",
+                  stamp_seconds, meters_from_first_pose, options.max_map_radius_meters);
+    return Status::Error(buffer);
+  }
+  if (map_megabytes >= options.max_map_megabytes) {
+    std::snprintf(buffer, sizeof(buffer), "slam: scan at t=%.6f: %s %.0f MB, at slam.max_map_megabytes = %g: the map no longer grows",
+                  stamp_seconds, what_holds, map_megabytes, options.max_map_megabytes);
+    return Status::Error(buffer);
+  }
+  return Status::Ok();
 }
 
 Rigid2 KeptSpeed(const Rigid2& before, double before_stamp_seconds, const Rigid2& after, double after_stamp_seconds,

@@ -149,6 +149,12 @@ struct SlamOptions {
   Status Validate() const;
 };
 
+// Bounded work, for either back end: a scan whose pose lies beyond max_map_radius_meters of
+// the first, or arrives once the map holds max_map_megabytes (`what_holds` names what: "the
+// maps hold"), is refused with this error before anything grows for it.
+Status CheckMapLimits(const SlamOptions& options, double stamp_seconds, double meters_from_first_pose, double map_megabytes,
+                      const char* what_holds);
+
 // The motion in `dt` seconds had the robot kept the speed it had from `before` to `after`
 // (for at most twice their interval; none when their stamps do not say).
 Rigid2 KeptSpeed(const Rigid2& before, double before_stamp_seconds, const Rigid2& after, double after_stamp_seconds,
