@@ -65,18 +65,12 @@ void GraphSlam::RebuildLocalMap() {
 }
 
 StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot) {
-  if (Status s = ValidateLaserScan(scan); !s.ok()) {
+  if (Status s = CheckScanInput(options_, scan, odom_from_robot); !s.ok()) {
     ++statistics_.rejected;
     return s;
   }
-  if (options_.use_odometry && !odom_from_robot) {
-    ++statistics_.rejected;
-    return Status::Error("slam: scan at t=" + std::to_string(scan.stamp_seconds) + " has no odometry pose (use --no-odometry)");
-  }
   ++statistics_.scans;
-  const double raw_dt = scan.stamp_seconds - last_scan_stamp_seconds_;
-  const double seconds_since_last_scan = raw_dt > 0.0 ? std::min(raw_dt, 1e3) : 1e3;
-  last_scan_stamp_seconds_ = scan.stamp_seconds;
+  const double seconds_since_last_scan = SecondsSinceLastScan(scan.stamp_seconds, &last_scan_stamp_seconds_);
   const PreparedScan prepared = matcher_.Prepare(scan, options_.resolution_meters);
 
   if (nodes_.empty()) {

@@ -141,20 +141,12 @@ std::vector<Rigid2> RbpfSlam::BestTrajectory() const {
 
 StatusOr<bool> RbpfSlam::AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot,
                                  NodeReadings readings) {
-  if (Status s = ValidateLaserScan(scan); !s.ok()) {
+  if (Status s = CheckScanInput(options_, scan, odom_from_robot); !s.ok()) {
     ++statistics_.rejected;
     return s;
   }
-  if (options_.use_odometry && !odom_from_robot) {
-    ++statistics_.rejected;
-    return Status::Error("slam: scan at t=" + std::to_string(scan.stamp_seconds) + " has no odometry pose (use --no-odometry)");
-  }
   ++statistics_.scans;
-  // A scan stamped before the last one (it happens in real logs) says nothing about how far
-  // the robot went: treat it as a long gap, so the motion search uses its full window.
-  const double raw_dt = scan.stamp_seconds - last_scan_stamp_seconds_;
-  const double seconds_since_last_scan = raw_dt > 0.0 ? std::min(raw_dt, 1e3) : 1e3;
-  last_scan_stamp_seconds_ = scan.stamp_seconds;
+  const double seconds_since_last_scan = SecondsSinceLastScan(scan.stamp_seconds, &last_scan_stamp_seconds_);
   const PreparedScan prepared = matcher_.Prepare(scan, options_.resolution_meters);
   auto shared_scan = std::make_shared<const LaserScan>(scan);
 
@@ -413,6 +405,20 @@ void RbpfSlam::ReleaseReadings(const std::shared_ptr<const TrajectoryNode>& ance
     n->readings = {};
   }
   released_below_index_ = keep_from;
+}
+
+Status CheckScanInput(const SlamOptions& options, const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot) {
+  if (Status s = ValidateLaserScan(scan); !s.ok()) return s;
+  if (options.use_odometry && !odom_from_robot) {
+    return Status::Error("slam: scan at t=" + std::to_string(scan.stamp_seconds) + " has no odometry pose (use --no-odometry)");
+  }
+  return Status::Ok();
+}
+
+double SecondsSinceLastScan(double stamp_seconds, double* last_stamp_seconds) {
+  const double raw_dt = stamp_seconds - *last_stamp_seconds;
+  *last_stamp_seconds = stamp_seconds;
+  return raw_dt > 0.0 ? std::min(raw_dt, 1e3) : 1e3;
 }
 
 Status CheckMapLimits(const SlamOptions& options, double stamp_seconds, double meters_from_first_pose, double map_megabytes,

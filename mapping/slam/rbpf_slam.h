@@ -149,6 +149,14 @@ struct SlamOptions {
   Status Validate() const;
 };
 
+// What either back end refuses before anything else: an invalid scan, or one without the
+// odometry pose the options require.
+Status CheckScanInput(const SlamOptions& options, const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot);
+// The time since the last scan, which is then `stamp_seconds`. A scan stamped before the last
+// one (it happens in real logs) says nothing about how far the robot went: it counts as a long
+// gap (1000 s), so the motion search uses its full window.
+double SecondsSinceLastScan(double stamp_seconds, double* last_stamp_seconds);
+
 // Bounded work, for either back end: a scan whose pose lies beyond max_map_radius_meters of
 // the first, or arrives once the map holds max_map_megabytes (`what_holds` names what: "the
 // maps hold"), is refused with this error before anything grows for it.
