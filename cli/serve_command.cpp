@@ -137,6 +137,7 @@ Status ResumeSimulator(const nlohmann::json& saved, sim::SimulatorSource* source
 }  // namespace
 
 int RunServe(const std::vector<std::string>& args) {
+  UseMmapForTiles();
   Flags flags("serve",
               "Runs the live server: a sensor source (the built-in simulator by default, or a replayed\n"
               "CARMEN log) feeding the pipeline, and HTTP on one port with the console and /api/v1.\n"

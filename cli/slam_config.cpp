@@ -69,12 +69,17 @@ void Fields(B& b, SlamOptions* o) {
     g.Bind("local_map_nodes", &o->graph.local_map_nodes);
     g.Bind("sequential_sigma_meters", &o->graph.sequential_sigma_meters);
     g.Bind("sequential_sigma_radians", &o->graph.sequential_sigma_radians);
+    g.Bind("weakest_sigma_meters", &o->graph.weakest_sigma_meters);
     g.Bind("front_min_linear_window_meters", &o->graph.front_min_linear_window_meters);
     g.Bind("front_window_per_meter", &o->graph.front_window_per_meter);
     g.Bind("front_max_linear_window_meters", &o->graph.front_max_linear_window_meters);
     g.Bind("front_min_angular_window_radians", &o->graph.front_min_angular_window_radians);
     g.Bind("front_window_per_radian", &o->graph.front_window_per_radian);
+    g.Bind("front_angular_window_per_meter", &o->graph.front_angular_window_per_meter);
     g.Bind("front_max_angular_window_radians", &o->graph.front_max_angular_window_radians);
+    g.Bind("front_candidates", &o->graph.front_candidates);
+    g.Bind("front_candidate_separation_meters", &o->graph.front_candidate_separation_meters);
+    g.Bind("front_candidate_separation_radians", &o->graph.front_candidate_separation_radians);
     g.Bind("front_field_radius_meters", &o->graph.front_field_radius_meters);
     g.Bind("loop_every_nodes", &o->graph.loop_every_nodes);
     g.Bind("loop_min_node_gap", &o->graph.loop_min_node_gap);

@@ -1,17 +1,33 @@
 #pragma once
-// Hands the pages of freed heap memory back to the system. The particles' map tiles are
-// allocated and freed in bursts on the pool's threads (particles diverge, then resampling
-// drops them), and glibc's malloc keeps each arena's freed pages for reuse, so the resident
-// size held the highest burst (heaptrack under the soak: 80-88 MB live between bursts, up to
-// 139 MB at them). With this every 10 s the soak's resident size is about 25 MB lower; its slow
-// climb (0.24 MB a minute) is not this and remains (docs/benchmarks.md, Soak). A long-running
-// command calls it off the data paths; it costs a walk of the free lists.
+// How a long-running command keeps its resident size from creeping up.
+//
+// The particles' map tiles (48 KB of occupancy, 196 KB of temperature) are allocated and
+// freed in bursts on the pool's threads: particles diverge, then resampling drops them.
+// glibc serves blocks under its mmap threshold from per-thread arenas and keeps their freed
+// pages; the threshold itself starts at 128 KB and rises to the size of any mmapped block
+// freed, so after the first freed temperature tile every tile lives in an arena. There a
+// long-lived tile pins the pages around it, and the server's resident size climbed about
+// 0.2 MB a minute while its live heap stayed flat (heaptrack under the soak: 80-88 MB).
+//
+// UseMmapForTiles() fixes the threshold at 32 KB: every tile is its own mapping, handed back
+// whole when freed, and nothing else large shares an arena with them. Measured under the
+// soak (docs/benchmarks.md, Soak, session 11): resident size about 65 MB lower, the climb a
+// third. The cost, a system call and page faults per tile, is a few per cent of a core at
+// the filter's burst rate. Call it once at start, before the worker threads.
+// ReturnFreedMemory() hands back what the arenas still hold of smaller blocks; call it off
+// the data paths (it walks the free lists).
 
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
 
 namespace richmap {
+
+inline void UseMmapForTiles() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024);
+#endif
+}
 
 inline void ReturnFreedMemory() {
 #if defined(__GLIBC__)

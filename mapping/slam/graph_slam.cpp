@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/Eigenvalues>
+
 namespace richmap {
 namespace {
 
@@ -11,6 +13,28 @@ Eigen::Matrix3d Information(double sigma_meters, double sigma_radians) {
   return Eigen::Vector3d(1.0 / (sigma_meters * sigma_meters), 1.0 / (sigma_meters * sigma_meters),
                          1.0 / (sigma_radians * sigma_radians))
       .asDiagonal();
+}
+
+// What a match says about a node, as an edge's information: the match's own shape
+// (MatchHessian, in the map frame) with its firmest direction worth `sigma_meters` and its
+// weakest at most `weakest_sigma_meters`, turned into the edge's error frame (the measured
+// pose of `to`, see pose_graph.cpp); the heading's worth as given. Along a corridor the edge
+// then holds the robot across it and barely along it, so a closure stretches the corridor
+// instead of bending the rooms.
+Eigen::Matrix3d ShapedInformation(const Eigen::Matrix3d& hessian_in_map, double to_theta_radians, double sigma_meters,
+                                  double sigma_radians, double weakest_sigma_meters) {
+  Eigen::Matrix3d information = Information(sigma_meters, sigma_radians);
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(hessian_in_map.topLeftCorner<2, 2>());
+  const double firm = eigen.eigenvalues()(1);
+  if (!(firm > 0.0) || !(weakest_sigma_meters > sigma_meters)) return information;
+  const double floor = (sigma_meters / weakest_sigma_meters) * (sigma_meters / weakest_sigma_meters);
+  const double weak = std::clamp(eigen.eigenvalues()(0) / firm, floor, 1.0);
+  const Eigen::Matrix2d v = eigen.eigenvectors();
+  const Eigen::Matrix2d in_map =
+      (v.col(1) * v.col(1).transpose() + weak * v.col(0) * v.col(0).transpose()) / (sigma_meters * sigma_meters);
+  const Eigen::Matrix2d to_from_map = Eigen::Rotation2Dd(to_theta_radians).toRotationMatrix().transpose();
+  information.topLeftCorner<2, 2>() = to_from_map * in_map * to_from_map.transpose();
+  return information;
 }
 
 // With odometry the front end searches a small window: a small field around the robot does.
@@ -135,16 +159,38 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
     const double turn = std::abs(increment.theta_radians);
     const double linear = std::min(g.front_max_linear_window_meters,
                                    g.front_min_linear_window_meters + g.front_window_per_meter * moved);
+    // Heading errs with the distance driven too (the motion model's srt): CSAIL's odometry is
+    // off by up to 25 degrees over a metre it calls straight.
     const double angular = std::min(g.front_max_angular_window_radians,
-                                    g.front_min_angular_window_radians + g.front_window_per_radian * turn);
+                                    g.front_min_angular_window_radians + g.front_window_per_radian * turn +
+                                        g.front_angular_window_per_meter * moved);
     if (motion_field_stale_ || motion_field_.empty() ||
         (motion_field_.center_meters - prior.translation()).norm() > 0.25 * g.front_field_radius_meters) {
       motion_field_ = motion_matcher_.BuildField(local_map_, prior.translation());
       motion_field_stale_ = false;
     }
-    const std::vector<CorrelativeResult> found =
-        motion_matcher_.MatchCandidates(motion_field_, prepared, prior, linear, angular, 1, 0.0, 0.0, parallel_, 2);
-    if (!found.empty()) prior = found.front().pose;
+    const auto search = [&](double angular_window) {
+      const std::vector<CorrelativeResult> found = motion_matcher_.MatchCandidates(
+          motion_field_, prepared, prior, linear, angular_window, g.front_candidates, g.front_candidate_separation_meters,
+          g.front_candidate_separation_radians, parallel_, 2);
+      // The coarse field ranks near poses alike; the hill climb's finer score decides.
+      MatchResult best;
+      best.pose = prior;
+      best.score = -1.0;
+      for (const CorrelativeResult& candidate : found) {
+        const MatchResult m = matcher_.Optimize(local_map_, prepared, candidate.pose);
+        if (m.score > best.score) best = m;
+      }
+      return best;
+    };
+    MatchResult found = search(angular);
+    // Best at the window's edge: the truth may lie beyond it. Turning wider costs time, never
+    // the corridor's ambiguity a wider linear window would bring.
+    if (angular < g.front_max_angular_window_radians &&
+        std::abs(NormalizeAngleRadians(found.pose.theta_radians - prior.theta_radians)) > 0.8 * angular) {
+      found = search(g.front_max_angular_window_radians);
+    }
+    prior = found.pose;
   }
   const MatchResult match = matcher_.Optimize(local_map_, prepared, prior);
   const bool trusted = !prepared.endpoints.empty() &&
@@ -160,8 +206,19 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   edge.to = node;
   edge.from_to = last_pose.inverse() * pose;
   // An untrusted match leaves only the prior: worth far less than a match.
-  edge.information = trusted ? Information(options_.graph.sequential_sigma_meters, options_.graph.sequential_sigma_radians)
-                             : Information(0.2, DegreesToRadians(5.0));
+  edge.information =
+      trusted ? ShapedInformation(MatchHessian(matcher_, local_map_, prepared, pose), pose.theta_radians,
+                                  options_.graph.sequential_sigma_meters, options_.graph.sequential_sigma_radians,
+                                  options_.graph.weakest_sigma_meters)
+              : Information(0.2, DegreesToRadians(5.0));
+  // The match may barely hold the robot along a corridor; the wheels still say how far it
+  // went. Their word, with the motion model's spread for this increment, adds to the match's.
+  if (options_.use_odometry) {
+    const MotionModelOptions& m = options_.motion;
+    const double turn = std::abs(increment.theta_radians);
+    edge.information += Information(std::max(0.005, m.srr * moved + m.str * turn),
+                                    std::max(DegreesToRadians(0.1), m.stt * turn + m.srt * moved));
+  }
   graph_.AddEdge(edge);
   if (odom_from_robot) odometry_at_node_ = *odom_from_robot;
   latest_node_from_robot_ = Rigid2{};
@@ -219,7 +276,9 @@ void GraphSlam::TryLoopClosure(int node, const PreparedScan& prepared) {
   edge.from = nearest;
   edge.to = node;
   edge.from_to = poses[nearest].inverse() * refined.pose;
-  edge.information = Information(g.loop_sigma_meters, g.loop_sigma_radians);
+  edge.information = ShapedInformation(MatchHessian(matcher_, neighbourhood, prepared, refined.pose),
+                                       refined.pose.theta_radians, g.loop_sigma_meters, g.loop_sigma_radians,
+                                       g.weakest_sigma_meters);
   edge.robust_scale = g.loop_robust_scale;
   // A closure is taken only once a second one, a few readings on, agrees with it: the two
   // matched poses must stand to each other as the front end says the two readings do (it is

@@ -56,12 +56,22 @@ Status GraphSlamOptions::Validate() const {
       !(loop_sigma_radians > 0.0)) {
     return Status::Error("slam.graph.*_sigma_*: must be > 0");
   }
+  if (!(weakest_sigma_meters > 0.0 && weakest_sigma_meters <= 100.0)) {
+    return Status::Error("slam.graph.weakest_sigma_meters: must be in (0, 100]");
+  }
   if (!(front_min_linear_window_meters > 0.0 && front_min_linear_window_meters <= front_max_linear_window_meters &&
         front_max_linear_window_meters <= 5.0) ||
       !(front_min_angular_window_radians > 0.0 && front_min_angular_window_radians <= front_max_angular_window_radians &&
         front_max_angular_window_radians <= M_PI) ||
       !(front_window_per_meter >= 0.0) || !(front_window_per_radian >= 0.0)) {
     return Status::Error("slam.graph.front_*_window_*: need 0 < min <= max (<= 5 m, <= pi) and growth >= 0");
+  }
+  if (!(front_angular_window_per_meter >= 0.0 && front_angular_window_per_meter <= 10.0)) {
+    return Status::Error("slam.graph.front_angular_window_per_meter: must be in [0, 10]");
+  }
+  if (front_candidates < 1 || front_candidates > 16) return Status::Error("slam.graph.front_candidates: must be 1..16");
+  if (!(front_candidate_separation_meters >= 0.0) || !(front_candidate_separation_radians >= 0.0)) {
+    return Status::Error("slam.graph.front_candidate_separation_*: must be >= 0");
   }
   if (!(front_field_radius_meters >= 2.0 && front_field_radius_meters <= 100.0)) {
     return Status::Error("slam.graph.front_field_radius_meters: must be in [2, 100]");

@@ -45,6 +45,10 @@ struct GraphSlamOptions {
   // What one front-end match is worth in the graph.
   double sequential_sigma_meters = 0.02;
   double sequential_sigma_radians = DegreesToRadians(0.5);
+  // Front-end and closure edges take the shape of their match (MatchHessian): the sigmas
+  // above and the closures' below are the firmest direction's, and the weakest (along a
+  // corridor) is allowed up to this. Equal to them or less: every edge round.
+  double weakest_sigma_meters = 0.3;
   // With odometry the front end first searches a window around the odometry's prediction,
   // growing with the motion (odometry errs in proportion to it), then hill-climbs.
   // A narrow window where the robot moved little (a 40 Hz laser): along a corridor the walls
@@ -54,7 +58,11 @@ struct GraphSlamOptions {
   double front_max_linear_window_meters = 0.6;
   double front_min_angular_window_radians = DegreesToRadians(1.0);
   double front_window_per_radian = 0.3;
+  double front_angular_window_per_meter = 0.35;  // 2 sigma of the motion model's default srt
   double front_max_angular_window_radians = DegreesToRadians(30.0);
+  int front_candidates = 1;  // the search's best this many distinct poses are hill-climbed
+  double front_candidate_separation_meters = 0.1;
+  double front_candidate_separation_radians = DegreesToRadians(2.0);
   double front_field_radius_meters = 10.0;  // scan points farther from the robot are not searched with
   // Loop closure: every this many readings, the nearest older one at least `loop_min_node_gap`
   // readings back (older than the front end's map) within the radius is searched.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "mapping/grid/grid_geometry.h"
 
 namespace richmap {
@@ -132,6 +134,34 @@ MatchResult ScanMatcher::Optimize(const OccupancyGrid& grid, const PreparedScan&
   }
   best.pose.theta_radians = NormalizeAngleRadians(best.pose.theta_radians);
   return best;
+}
+
+Eigen::Matrix3d MatchHessian(const ScanMatcher& matcher, const OccupancyGrid& grid, const PreparedScan& scan,
+                             const Rigid2& pose, double linear_step_meters, double angular_step_radians) {
+  if (!(linear_step_meters > 0.0)) linear_step_meters = 2.0 * grid.resolution_meters();
+  // -log L ~ c + g.u + u^T H u / 2 with u the offset in steps: 10 unknowns, 27 equations.
+  Eigen::Matrix<double, 27, 10> design;
+  Eigen::Matrix<double, 27, 1> cost;
+  int row = 0;
+  for (int ix = -1; ix <= 1; ++ix) {
+    for (int iy = -1; iy <= 1; ++iy) {
+      for (int it = -1; it <= 1; ++it, ++row) {
+        const Rigid2 x{pose.x_meters + ix * linear_step_meters, pose.y_meters + iy * linear_step_meters,
+                       pose.theta_radians + it * angular_step_radians};
+        cost(row) = -matcher.Evaluate(grid, scan, x).log_likelihood;
+        const double a = ix, b = iy, c = it;
+        design.row(row) << 1.0, a, b, c, 0.5 * a * a, 0.5 * b * b, 0.5 * c * c, a * b, a * c, b * c;
+      }
+    }
+  }
+  const Eigen::Matrix<double, 10, 1> q = design.colPivHouseholderQr().solve(cost);
+  Eigen::Matrix3d in_steps;
+  in_steps << q(4), q(7), q(8), q(7), q(5), q(9), q(8), q(9), q(6);
+  const Eigen::Vector3d step(1.0 / linear_step_meters, 1.0 / linear_step_meters, 1.0 / angular_step_radians);
+  const Eigen::Matrix3d hessian = step.asDiagonal() * in_steps * step.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(hessian);
+  const Eigen::Vector3d clipped = eigen.eigenvalues().cwiseMax(0.0);
+  return eigen.eigenvectors() * clipped.asDiagonal() * eigen.eigenvectors().transpose();
 }
 
 }  // namespace richmap

@@ -49,6 +49,18 @@ struct MatchResult {
 // the walls, but its beams down the corridor now cross the wall that ends it.
 double SeeThroughFraction(const OccupancyGrid& grid, const PreparedScan& scan, const Rigid2& pose);
 
+// How sharply a match fixes each direction of the pose: the Hessian of the scan's negative
+// log-likelihood at `pose`, (x, y, theta) in the map frame, from a quadratic fitted by least
+// squares to the 27 poses two cells (`linear_step_meters`, 0 = twice the grid's resolution)
+// and `angular_step_radians` around it. A fit over cells, not finite differences: the score
+// measures to each cell's mean hit point, so within a cell an endpoint sliding along a wall
+// looks as held as one moving off it; cells on, it meets other cells' means and the wall's
+// true flatness shows (a corridor test: along / across 0.045 at one cell, 0.010 at two).
+// Beams are not independent, so only its shape is to be trusted, not its scale. Positive
+// semi-definite (negative curvature, where the pose is not at a maximum, is cut to 0).
+Eigen::Matrix3d MatchHessian(const class ScanMatcher& matcher, const OccupancyGrid& grid, const PreparedScan& scan,
+                             const Rigid2& pose, double linear_step_meters = 0.0, double angular_step_radians = 0.01);
+
 class ScanMatcher {
  public:
   explicit ScanMatcher(const ScanMatcherOptions& options) : options_(options) {}

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 
 #include "tests/support/room_scan.h"
@@ -94,6 +95,38 @@ LaserScan CorridorScan(const Rigid2& pose) {
     scan.range_meters[i] = static_cast<float>(std::min(best, 29.0));
   }
   return scan;
+}
+
+TEST_CASE("MatchHessian: a corridor's walls hold the pose across it but not along it, and a room's hold both", "[mapping][slam][graph]") {
+  const ScanMatcher matcher{ScanMatcherOptions{}};
+  // A straight corridor 2.5 m wide and 60 m long, nothing at its ends within range.
+  LaserScan corridor;
+  corridor.angle_min_radians = -M_PI / 2;
+  corridor.angle_increment_radians = M_PI / 360;
+  corridor.max_range_meters = 30.0;
+  corridor.range_meters.resize(361);
+  for (int i = 0; i < 361; ++i) {
+    const double s = std::sin(corridor.BeamAngleRadians(i));
+    const double r = std::abs(s) > 1e-9 ? 1.25 / std::abs(s) : 1e9;
+    corridor.range_meters[i] = r < 25.0 ? static_cast<float>(r) : corridor.no_return_meters;
+  }
+  // The map from readings along it, the scan from between them: the map's hit points are not
+  // where this scan's beams land.
+  OccupancyGrid corridor_map(0.05);
+  for (const double x : {-1.2, -0.8, -0.35, 0.1, 0.55, 1.0}) InsertScan(corridor, Rigid2{x, 0.0, 0.0}, {}, &corridor_map);
+  const Rigid2 between{0.33, 0.0, 0.0};
+  const Eigen::Matrix3d along = MatchHessian(matcher, corridor_map, matcher.Prepare(corridor, 0.05), between);
+  INFO("corridor Hessian\n" << along);
+  CHECK(along(1, 1) > 0.0);
+  CHECK(along(0, 0) < 0.02 * along(1, 1));
+
+  OccupancyGrid room_map(0.05);
+  for (int k = 0; k < 3; ++k) InsertScan(RoomScan(Rigid2{}), Rigid2{}, {}, &room_map);
+  const Eigen::Matrix3d room = MatchHessian(matcher, room_map, matcher.Prepare(RoomScan(Rigid2{}), 0.05), Rigid2{});
+  INFO("room Hessian\n" << room);
+  const Eigen::Vector2d eigen = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(room.topLeftCorner<2, 2>()).eigenvalues();
+  CHECK(eigen(0) > 0.2 * eigen(1));
+  CHECK(room(2, 2) > 0.0);
 }
 
 TEST_CASE("Each level of the correlative pyramid bounds the 2^d block below it", "[mapping][slam]") {
