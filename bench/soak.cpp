@@ -342,7 +342,9 @@ int main(int argc, char** argv) {
     if (s.minutes > end_minutes - 10.0 + 1e-6 && s.minutes >= 20.0 - 1e-6) worst_after = std::max(worst_after, s.rss_mb);
     if (s.minutes >= 10.0 - 1e-6) after.emplace_back(s.minutes, s.rss_mb);
   }
-  if (reference == 0 && !samples.empty()) {  // a run shorter than 20 minutes: its first sample against its peak
+  // Under 30 minutes the two windows overlap or the last is empty (a 12-minute run once passed
+  // at "-100 %"): then the first sample against the run's peak, with no trend.
+  if (end_minutes < 30.0 - 1e-6 && !samples.empty()) {
     reference = samples.front().rss_mb;
     for (const Sample& s : samples) worst_after = std::max(worst_after, s.rss_mb);
     after.clear();
@@ -359,11 +361,16 @@ int main(int argc, char** argv) {
   const double trend_mb = slope_mb_per_minute * std::max(0.0, end_minutes - 10.0);
   WriteSvg(samples, svg_path, reference);
   char line[320];
-  std::snprintf(line, sizeof(line),
-                "RSS after the first 10 minutes: peak %.1f MB in minutes 10-20, %.1f MB in the last 10 (%+.1f %%); trend %+.3f MB/min, "
-                "%+.1f MB (%+.1f %%) over minutes 10-%.0f (limits +5 %%)",
-                reference, worst_after, 100.0 * (worst_after / std::max(1e-9, reference) - 1.0), slope_mb_per_minute, trend_mb,
-                100.0 * trend_mb / std::max(1e-9, reference), end_minutes);
+  if (end_minutes < 30.0 - 1e-6) {
+    std::snprintf(line, sizeof(line), "RSS over a run under 30 minutes: first sample %.1f MB, peak %.1f MB (%+.1f %%, limit +5 %%)",
+                  reference, worst_after, 100.0 * (worst_after / std::max(1e-9, reference) - 1.0));
+  } else {
+    std::snprintf(line, sizeof(line),
+                  "RSS after the first 10 minutes: peak %.1f MB in minutes 10-20, %.1f MB in the last 10 (%+.1f %%); trend %+.3f MB/min, "
+                  "%+.1f MB (%+.1f %%) over minutes 10-%.0f (limits +5 %%)",
+                  reference, worst_after, 100.0 * (worst_after / std::max(1e-9, reference) - 1.0), slope_mb_per_minute, trend_mb,
+                  100.0 * trend_mb / std::max(1e-9, reference), end_minutes);
+  }
   judge(worst_after <= 1.05 * reference && trend_mb <= 0.05 * reference, line);
   const std::uint64_t requests = totals.requests, answers = totals.answers, abandoned = totals.abandoned;
   // At the end each viewer may have one request in flight.
