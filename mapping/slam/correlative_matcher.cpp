@@ -43,8 +43,9 @@ double Sum(const cv::Mat& level, const std::vector<Eigen::Vector2i>& points, int
 
 }  // namespace
 
-CorrelativeField CorrelativeMatcher::BuildField(const OccupancyGrid& grid, const Eigen::Vector2d& center_meters) const {
-  CorrelativeField field;
+void CorrelativeMatcher::BuildField(const OccupancyGrid& grid, const Eigen::Vector2d& center_meters,
+                                    CorrelativeField* out) const {
+  CorrelativeField& field = *out;
   const double res = grid.resolution_meters();
   field.resolution_meters = res;
   field.center_meters = center_meters;
@@ -54,32 +55,47 @@ CorrelativeField CorrelativeMatcher::BuildField(const OccupancyGrid& grid, const
   field.origin = grid.CellOf(center_meters) - Eigen::Vector2i(radius, radius);
 
   // Occupied cells -> distance to the nearest -> Gaussian likelihood; seen-free space costs.
-  cv::Mat not_occupied(size, size, CV_8U, cv::Scalar(255));
-  cv::Mat seen_free(size, size, CV_8U, cv::Scalar(0));
-  for (int y = 0; y < size; ++y) {
-    auto* occupied_row = not_occupied.ptr<std::uint8_t>(y);
-    auto* free_row = seen_free.ptr<std::uint8_t>(y);
-    for (int x = 0; x < size; ++x) {
-      const OccupancyCell& c = grid.Get(field.origin + Eigen::Vector2i(x, y));
-      if (c.hits > 0 && 4 * c.hits >= c.visits) {
-        occupied_row[x] = 0;
-      } else if (c.visits > 0) {
-        free_row[x] = 1;
+  // Read tile by tile: a tile never written holds nothing, and most of a field is such tiles.
+  field.not_occupied.create(size, size, CV_8U);
+  field.not_occupied.setTo(255);
+  field.seen_free.create(size, size, CV_8U);
+  field.seen_free.setTo(0);
+  constexpr int kShift = OccupancyGrid::kTileSizeShift, kTile = OccupancyGrid::kTileSize;
+  const Eigen::Vector2i last = field.origin + Eigen::Vector2i(size - 1, size - 1);
+  for (int ty = field.origin.y() >> kShift; ty <= (last.y() >> kShift); ++ty) {
+    for (int tx = field.origin.x() >> kShift; tx <= (last.x() >> kShift); ++tx) {
+      const OccupancyGrid::Tile* tile = grid.FindTile(tx, ty);
+      if (tile == nullptr) continue;
+      const int x0 = std::max(tx << kShift, field.origin.x()), x1 = std::min(((tx + 1) << kShift) - 1, last.x());
+      const int y0 = std::max(ty << kShift, field.origin.y()), y1 = std::min(((ty + 1) << kShift) - 1, last.y());
+      for (int y = y0; y <= y1; ++y) {
+        auto* occupied_row = field.not_occupied.ptr<std::uint8_t>(y - field.origin.y());
+        auto* free_row = field.seen_free.ptr<std::uint8_t>(y - field.origin.y());
+        const OccupancyCell* cells = &(*tile)[static_cast<std::size_t>(y & (kTile - 1)) << kShift];
+        for (int x = x0; x <= x1; ++x) {
+          const OccupancyCell& c = cells[x & (kTile - 1)];
+          if (c.hits > 0 && 4 * c.hits >= c.visits) {
+            occupied_row[x - field.origin.x()] = 0;
+          } else if (c.visits > 0) {
+            free_row[x - field.origin.x()] = 1;
+          }
+        }
       }
     }
   }
-  cv::Mat distance;
-  cv::distanceTransform(not_occupied, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  cv::Mat likelihood;
-  cv::exp(distance.mul(distance) * (-(res * res) / (2.0 * options_.sigma_meters * options_.sigma_meters)), likelihood);
+  cv::distanceTransform(field.not_occupied, field.distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  field.levels.resize(static_cast<std::size_t>(options_.pyramid_depth) + 1);
+  cv::Mat& likelihood = field.levels[0];
+  cv::multiply(field.distance, field.distance, likelihood, -(res * res) / (2.0 * options_.sigma_meters * options_.sigma_meters));
+  cv::exp(likelihood, likelihood);
+  const float penalty = static_cast<float>(options_.free_space_penalty);
   for (int y = 0; y < size; ++y) {
     auto* f = likelihood.ptr<float>(y);
-    const auto* free_row = seen_free.ptr<std::uint8_t>(y);
+    const auto* free_row = field.seen_free.ptr<std::uint8_t>(y);
     for (int x = 0; x < size; ++x) {
-      if (free_row[x]) f[x] -= static_cast<float>(options_.free_space_penalty) * (1.0f - f[x]);
+      if (free_row[x]) f[x] -= penalty * (1.0f - f[x]);
     }
   }
-  field.levels.push_back(likelihood);
   for (int d = 1; d <= options_.pyramid_depth; ++d) {
     // Level d holds at (x, y) the maximum of level d-1 over (x, y), (x+h, y), (x, y+h) and
     // (x+h, y+h), h = 2^(d-1): a dilation by those four offsets, anchored at the first;
@@ -88,11 +104,8 @@ CorrelativeField CorrelativeMatcher::BuildField(const OccupancyGrid& grid, const
     cv::Mat kernel = cv::Mat::zeros(half + 1, half + 1, CV_8U);
     kernel.at<std::uint8_t>(0, 0) = kernel.at<std::uint8_t>(0, half) = kernel.at<std::uint8_t>(half, 0) =
         kernel.at<std::uint8_t>(half, half) = 1;
-    cv::Mat next;
-    cv::dilate(field.levels.back(), next, kernel, cv::Point(0, 0));
-    field.levels.push_back(next);
+    cv::dilate(field.levels[d - 1], field.levels[d], kernel, cv::Point(0, 0));
   }
-  return field;
 }
 
 CorrelativeResult CorrelativeMatcher::Match(const CorrelativeField& field, const PreparedScan& scan, const Rigid2& prior,

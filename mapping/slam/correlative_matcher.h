@@ -45,6 +45,9 @@ struct CorrelativeField {
   double resolution_meters = 0.05;
   std::vector<cv::Mat> levels;  // levels[d](y, x) = max of the field over a 2^d block
   bool empty() const { return levels.empty(); }
+  // Working images kept between builds: a field is rebuilt for nearly every reading, and
+  // fresh megabyte images cost a page fault per 4 KB each time.
+  cv::Mat not_occupied, seen_free, distance;
 };
 
 class CorrelativeMatcher {
@@ -52,7 +55,13 @@ class CorrelativeMatcher {
   explicit CorrelativeMatcher(const CorrelativeMatcherOptions& options) : options_(options) {}
   const CorrelativeMatcherOptions& options() const { return options_; }
 
-  CorrelativeField BuildField(const OccupancyGrid& grid, const Eigen::Vector2d& center_meters) const;
+  CorrelativeField BuildField(const OccupancyGrid& grid, const Eigen::Vector2d& center_meters) const {
+    CorrelativeField field;
+    BuildField(grid, center_meters, &field);
+    return field;
+  }
+  // The same into `field`, reusing its images' memory.
+  void BuildField(const OccupancyGrid& grid, const Eigen::Vector2d& center_meters, CorrelativeField* field) const;
   CorrelativeResult Match(const CorrelativeField& field, const PreparedScan& scan, const Rigid2& prior,
                           double linear_window_meters, double angular_window_radians) const;
 

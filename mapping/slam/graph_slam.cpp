@@ -124,7 +124,7 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
     const Rigid2 latest = last_pose * latest_node_from_robot_;
     if (motion_field_stale_ || motion_field_.empty() ||
         (motion_field_.center_meters - latest.translation()).norm() > 0.25 * options_.correlative.field_radius_meters) {
-      motion_field_ = motion_matcher_.BuildField(local_map_, latest.translation());
+      motion_matcher_.BuildField(local_map_, latest.translation(), &motion_field_);
       motion_field_stale_ = false;
     }
     Rigid2 kept_speed;
@@ -167,7 +167,7 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
                                         g.front_angular_window_per_meter * moved);
     if (motion_field_stale_ || motion_field_.empty() ||
         (motion_field_.center_meters - prior.translation()).norm() > 0.25 * g.front_field_radius_meters) {
-      motion_field_ = motion_matcher_.BuildField(local_map_, prior.translation());
+      motion_matcher_.BuildField(local_map_, prior.translation(), &motion_field_);
       motion_field_stale_ = false;
     }
     const auto search = [&](double angular_window) {
@@ -264,7 +264,8 @@ void GraphSlam::TryLoopClosure(int node, const PreparedScan& prepared) {
   const double travelled = nodes_[node].path_meters - nodes_[nearest].path_meters;
   const double window = std::clamp(g.loop_min_window_meters + g.loop_drift_fraction * travelled, g.loop_min_window_meters,
                                    g.loop_max_window_meters);
-  const CorrelativeField field = loop_matcher_.BuildField(neighbourhood, here.translation());
+  loop_matcher_.BuildField(neighbourhood, here.translation(), &loop_field_);
+  const CorrelativeField& field = loop_field_;
   const std::vector<CorrelativeResult> found = loop_matcher_.MatchCandidates(
       field, prepared, here, window, g.loop_angular_window_radians, 1, 0.0, 0.0, parallel_, 2);
   if (found.empty() || found.front().score < g.loop_min_score) return;

@@ -92,6 +92,7 @@ class GraphSlam {
   int local_map_first_ = 0;
   CorrelativeField motion_field_;  // without odometry, of local_map_
   bool motion_field_stale_ = true;
+  CorrelativeField loop_field_;  // rebuilt for every search; kept for its memory
   double last_match_score_ = 0.0;
   // The last closure found, waiting for one that agrees (or already in the graph).
   struct PendingClosure {

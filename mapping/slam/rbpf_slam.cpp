@@ -285,12 +285,14 @@ Rigid2 RbpfSlam::ScanMatchedIncrement(const PreparedScan& prepared, double secon
     }
     // Just after a resume no recent reading is kept: the saved map is all there is to match.
     if (nodes == 0) local_map_ = best.grid;
-    field_.levels.clear();
+    field_stale_ = true;
     local_map_particle_ = best_index;
     local_map_node_count_ = node_count_;
   }
-  if (field_.empty() || (field_.center_meters - latest.translation()).norm() > 0.25 * options_.correlative.field_radius_meters) {
-    field_ = correlative_.BuildField(local_map_, latest.translation());
+  if (field_stale_ || field_.empty() ||
+      (field_.center_meters - latest.translation()).norm() > 0.25 * options_.correlative.field_radius_meters) {
+    correlative_.BuildField(local_map_, latest.translation(), &field_);
+    field_stale_ = false;
   }
   // Where the robot would be had it kept the speed its last two trajectory nodes show, for a
   // time step at most twice theirs. A window narrowed by a short time step is centred there:

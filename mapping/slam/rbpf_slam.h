@@ -320,6 +320,7 @@ class RbpfSlam {
   // or its trajectory changes, and its correlative field, rebuilt then or when the robot nears
   // the field's edge.
   CorrelativeField field_;
+  bool field_stale_ = true;  // the local map changed since field_ was built
   OccupancyGrid local_map_;
   int local_map_particle_ = -1;   // whose last readings local_map_ holds, and how many nodes
   int local_map_node_count_ = -1; // that particle had then
