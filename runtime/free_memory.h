@@ -10,10 +10,11 @@
 // 0.2 MB a minute while its live heap stayed flat (heaptrack under the soak: 80-88 MB).
 //
 // UseMmapForTiles() fixes the threshold at 32 KB: every tile is its own mapping, handed back
-// whole when freed, and nothing else large shares an arena with them. Measured under the
-// soak (docs/benchmarks.md, Soak, session 11): resident size about 65 MB lower, the climb a
-// third. The cost, a system call and page faults per tile, is a few per cent of a core at
-// the filter's burst rate. Call it once at start, before the worker threads.
+// whole when freed, and nothing else large shares an arena with them. The soak's hour
+// (docs/benchmarks.md, Soak, session 11): resident size 65-80 MB lower, the climb gone
+// (-0.024 MB a minute). The cost, a system call and page faults per tile, was 12 % of the
+// mapper's throughput on a saturated CPU. Should mmap fail (vm.max_map_count), glibc falls
+// back to the arena. Call it once at start, before the worker threads.
 // ReturnFreedMemory() hands back what the arenas still hold of smaller blocks; call it off
 // the data paths (it walks the free lists).
 
