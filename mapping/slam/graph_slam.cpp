@@ -161,7 +161,7 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
     const double linear = std::min(g.front_max_linear_window_meters,
                                    g.front_min_linear_window_meters + g.front_window_per_meter * moved);
     // Heading errs with the distance driven too (the motion model's srt): CSAIL's odometry is
-    // off by up to 25 degrees over a metre it calls straight.
+    // off by up to 28 degrees over a metre it calls nearly straight.
     const double angular = std::min(g.front_max_angular_window_radians,
                                     g.front_min_angular_window_radians + g.front_window_per_radian * turn +
                                         g.front_angular_window_per_meter * moved);
@@ -191,8 +191,8 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
     }
     if (searched) prior = searched->first;
   }
-  // Climbed once only: from a converged pose a second climb's first steps can hop a cell
-  // along a corridor (courtyard ATE 0.098 m climbed once, 0.24 m twice).
+  // Climbed once only: from a converged pose a second climb's first 5 cm steps can hop a
+  // cell along a corridor.
   const MatchResult match = searched ? searched->second : matcher_.Optimize(local_map_, prepared, prior);
   const bool trusted = !prepared.endpoints.empty() &&
                        match.matched_beams >= options_.min_matched_fraction * prepared.endpoints.size();
