@@ -58,7 +58,7 @@ struct GraphSlamOptions {
   double front_max_linear_window_meters = 0.6;
   double front_min_angular_window_radians = DegreesToRadians(1.0);
   double front_window_per_radian = 0.3;
-  double front_angular_window_per_meter = 0.35;  // 2 sigma of the motion model's default srt
+  double front_angular_window_per_meter = 0.35;  // 1.75 sigma of the motion model's default srt (0.2 rad/m)
   double front_max_angular_window_radians = DegreesToRadians(30.0);
   int front_candidates = 1;  // the search's best this many distinct poses are hill-climbed
   double front_candidate_separation_meters = 0.1;
