@@ -46,7 +46,8 @@ struct CorrelativeField {
   std::vector<cv::Mat> levels;  // levels[d](y, x) = max of the field over a 2^d block
   bool empty() const { return levels.empty(); }
   // Working images kept between builds: a field is rebuilt for nearly every reading, and
-  // fresh megabyte images cost a page fault per 4 KB each time.
+  // fresh megabyte images cost a page fault per 4 KB each time. A copy shares its images
+  // (cv::Mat), so building into a field also changes its copies: keep one owner.
   cv::Mat not_occupied, seen_free, distance;
 };
 
