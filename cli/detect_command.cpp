@@ -160,13 +160,14 @@ int RunDetect(const std::vector<std::string>& args) {
   }
   const int label_class = static_cast<int>(flags.GetInt("label-class"));
   StatusOr<std::vector<LabelledImage>> positives =
-      labels_folder.empty() ? LoadImageFolder(images_folder, static_cast<int>(max_side))
+      labels_folder.empty() ? LoadImageFolder(images_folder, static_cast<int>(max_side), (*detector)->channel())
                             : LoadLabelledImages(images_folder, labels_folder, label_class,
-                                                 static_cast<int>(flags.GetInt("label-classes")), static_cast<int>(max_side));
+                                                 static_cast<int>(flags.GetInt("label-classes")), static_cast<int>(max_side),
+                                                 (*detector)->channel());
   if (!positives.ok()) return fail(positives.status().message());
   std::vector<LabelledImage> negatives;
   for (const std::string& folder : flags.GetStrings("negatives")) {
-    StatusOr<std::vector<LabelledImage>> images = LoadImageFolder(folder, static_cast<int>(max_side));
+    StatusOr<std::vector<LabelledImage>> images = LoadImageFolder(folder, static_cast<int>(max_side), (*detector)->channel());
     if (!images.ok()) return fail(images.status().message());
     for (auto& image : *images) negatives.push_back(std::move(image));
   }
@@ -175,7 +176,7 @@ int RunDetect(const std::vector<std::string>& args) {
   double total_milliseconds = 0.0, total_megapixels = 0.0;
   auto run_on = [&](const LabelledImage& image, bool positive) -> Status {
     const auto started = std::chrono::steady_clock::now();
-    StatusOr<std::vector<cv::Rect>> candidates = (*detector)->Candidates(image.prepared.grey);
+    StatusOr<std::vector<cv::Rect>> candidates = (*detector)->Candidates(image.prepared.pixels);
     if (!candidates.ok()) return Status::Error(image.path + ": " + candidates.status().message());
     ImageRun run;
     run.image = &image;
@@ -189,7 +190,7 @@ int RunDetect(const std::vector<std::string>& args) {
     run.clusters = GroupCandidates(run.candidates, 1, &run.neighbours);
     run.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
     total_milliseconds += run.milliseconds;
-    total_megapixels += image.prepared.grey.total() / 1e6;
+    total_megapixels += image.prepared.pixels.total() / 1e6;
     runs.push_back(std::move(run));
     return Status::Ok();
   };
@@ -208,6 +209,7 @@ int RunDetect(const std::vector<std::string>& args) {
   nlohmann::json report = {{"model", flags.GetString("model")},
                            {"class", class_name},
                            {"window", {(*detector)->window().width, (*detector)->window().height}},
+                           {"channel", ToString((*detector)->channel())},
                            {"min_neighbors", min_neighbors},
                            {"scale_factor", detector_options.scale_factor},
                            {"min_size_pixels", detector_options.min_size_pixels},

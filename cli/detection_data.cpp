@@ -33,7 +33,7 @@ StatusOr<std::vector<std::string>> ListImages(const std::string& folder) {
 
 namespace {
 
-StatusOr<LabelledImage> ReadImage(const std::string& path, int max_side_pixels) {
+StatusOr<LabelledImage> ReadImage(const std::string& path, int max_side_pixels, CascadeChannel channel) {
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_COLOR);
@@ -44,25 +44,25 @@ StatusOr<LabelledImage> ReadImage(const std::string& path, int max_side_pixels) 
   LabelledImage labelled;
   labelled.path = path;
   labelled.original_size = image.size();
-  labelled.prepared = PrepareForDetection(image, max_side_pixels);
+  labelled.prepared = PrepareForDetection(image, max_side_pixels, channel);
   return labelled;
 }
 
 }  // namespace
 
 StatusOr<std::vector<LabelledImage>> LoadLabelledFolder(const std::string& folder, int label_class,
-                                                        int class_count, int max_side_pixels) {
+                                                        int class_count, int max_side_pixels, CascadeChannel channel) {
   std::error_code error;
   if (!fs::is_directory(fs::path(folder) / "labels", error) || !fs::is_directory(fs::path(folder) / "images", error)) {
     return Status::Error(folder + ": a positives folder needs images/ and labels/ (YOLO txt)");
   }
   return LoadLabelledImages((fs::path(folder) / "images").string(), (fs::path(folder) / "labels").string(), label_class,
-                            class_count, max_side_pixels);
+                            class_count, max_side_pixels, channel);
 }
 
 StatusOr<std::vector<LabelledImage>> LoadLabelledImages(const std::string& images_folder_name,
                                                         const std::string& labels_folder_name, int label_class,
-                                                        int class_count, int max_side_pixels) {
+                                                        int class_count, int max_side_pixels, CascadeChannel channel) {
   const fs::path labels_folder(labels_folder_name);
   std::error_code error;
   if (!fs::is_directory(labels_folder, error)) return Status::Error(labels_folder_name + ": not a folder");
@@ -70,7 +70,7 @@ StatusOr<std::vector<LabelledImage>> LoadLabelledImages(const std::string& image
   if (!paths.ok()) return paths.status();
   std::vector<LabelledImage> images;
   for (const std::string& path : *paths) {
-    StatusOr<LabelledImage> image = ReadImage(path, max_side_pixels);
+    StatusOr<LabelledImage> image = ReadImage(path, max_side_pixels, channel);
     if (!image.ok()) return image.status();
     const fs::path label_path = labels_folder / (fs::path(path).stem().string() + ".txt");
     if (fs::exists(label_path, error)) {
@@ -85,7 +85,7 @@ StatusOr<std::vector<LabelledImage>> LoadLabelledImages(const std::string& image
           return Status::Error(where + "unknown class " + std::to_string(box.class_id) + " (the set has " +
                                std::to_string(class_count) + ", --label-classes)");
         }
-        StatusOr<cv::Rect2d> pixels = YoloBoxPixels(box, image->prepared.grey.cols, image->prepared.grey.rows);
+        StatusOr<cv::Rect2d> pixels = YoloBoxPixels(box, image->prepared.pixels.cols, image->prepared.pixels.rows);
         if (!pixels.ok()) return Status::Error(where + pixels.status().message());
         (box.class_id == label_class ? image->boxes : image->other_boxes).push_back(*pixels);
       }
@@ -95,12 +95,12 @@ StatusOr<std::vector<LabelledImage>> LoadLabelledImages(const std::string& image
   return images;
 }
 
-StatusOr<std::vector<LabelledImage>> LoadImageFolder(const std::string& folder, int max_side_pixels) {
+StatusOr<std::vector<LabelledImage>> LoadImageFolder(const std::string& folder, int max_side_pixels, CascadeChannel channel) {
   StatusOr<std::vector<std::string>> paths = ListImages(folder);
   if (!paths.ok()) return paths.status();
   std::vector<LabelledImage> images;
   for (const std::string& path : *paths) {
-    StatusOr<LabelledImage> image = ReadImage(path, max_side_pixels);
+    StatusOr<LabelledImage> image = ReadImage(path, max_side_pixels, channel);
     if (!image.ok()) return image.status();
     images.push_back(std::move(*image));
   }

@@ -49,12 +49,18 @@ int RunTrainDetector(const std::vector<std::string>& args) {
                    "                            the object (another set's objects); the positives' boxes of other classes are too");
   flags.String("out", "", "the cascade XML to write", true);
   flags.String("window", "20x40", "detection window, WIDTHxHEIGHT pixels (the thesis: 30x64)");
+  flags.String("channel", "grey",
+               "what the cascade looks at: grey, or redness (how red and saturated each pixel is; for\n"
+               "                            red objects, recorded in the XML, which OpenCV still loads)");
   flags.Int("stages", 20, "most stages to train");
   flags.Double("min-hit-rate", 0.995, "each stage keeps at least this share of the positives");
   flags.Double("max-false-alarm", 0.5, "each stage passes at most this share of its negatives");
   flags.Int("max-weak", 100, "most weak classifiers per stage");
   flags.Int("negatives-per-stage", 0, "negative windows mined per stage (0: as many as positives)");
   flags.Int("copies", 4, "jittered copies per labelled box, besides the box and its mirror");
+  flags.Double("max-rotation", 4.0,
+               "jittered copies are turned by up to this many degrees (photos held by hand lean;\n"
+               "                            a robot's camera is level)");
   flags.Int("label-class", 0, "the YOLO class number of the object in the label files");
   flags.Int("label-classes", 1, "how many classes the label files use (boxes of the others are background)");
   flags.Int("max-side", 1280, "images are shrunk to at most this many pixels on their long side, as detect does");
@@ -73,6 +79,11 @@ int RunTrainDetector(const std::vector<std::string>& args) {
     std::cerr << "train-detector: " << window.status().message() << "\n";
     return 2;
   }
+  StatusOr<CascadeChannel> channel = CascadeChannelFromString(flags.GetString("channel"));
+  if (!channel.ok()) {
+    std::cerr << "train-detector: --channel: " << channel.status().message() << "\n";
+    return 2;
+  }
   CascadeTrainerOptions options;
   options.window_width = window->width;
   options.window_height = window->height;
@@ -89,6 +100,11 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   const long long copies = flags.GetInt("copies");
   const long long threads = flags.GetInt("threads");
   const long long max_side = flags.GetInt("max-side");
+  const double max_rotation_degrees = flags.GetDouble("max-rotation");
+  if (!(max_rotation_degrees >= 0.0 && max_rotation_degrees <= 45.0)) {
+    std::cerr << "train-detector: --max-rotation must be 0..45 degrees\n";
+    return 2;
+  }
   if (copies < 0 || copies > 100 || threads < 0 || threads > 256 || max_side < 64 || max_side > 8192) {
     std::cerr << "train-detector: --copies must be 0..100, --threads 0..256, --max-side 64..8192\n";
     return 2;
@@ -111,7 +127,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
     }
     StatusOr<std::vector<LabelledImage>> images =
         LoadLabelledFolder(folder, static_cast<int>(flags.GetInt("label-class")),
-                           static_cast<int>(flags.GetInt("label-classes")), static_cast<int>(max_side));
+                           static_cast<int>(flags.GetInt("label-classes")), static_cast<int>(max_side), *channel);
     if (!images.ok()) {
       std::cerr << "train-detector: " << images.status().message() << "\n";
       return 1;
@@ -122,7 +138,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
     }
   }
   for (const std::string& folder : flags.GetStrings("negatives")) {
-    StatusOr<std::vector<LabelledImage>> images = LoadImageFolder(folder, static_cast<int>(max_side));
+    StatusOr<std::vector<LabelledImage>> images = LoadImageFolder(folder, static_cast<int>(max_side), *channel);
     if (!images.ok()) {
       std::cerr << "train-detector: " << images.status().message() << "\n";
       return 1;
@@ -132,6 +148,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
 
   AugmentationOptions augmentation;
   augmentation.jittered_copies = static_cast<int>(copies);
+  augmentation.max_rotation_degrees = max_rotation_degrees;
   std::vector<cv::Mat> positives;
   int boxes = 0, small_boxes = 0, flat_samples = 0;
   constexpr double kMinSampleContrast = 6.0;  // grey levels of standard deviation
@@ -145,7 +162,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
         ++small_boxes;  // too small to show what the window must learn
         continue;
       }
-      for (cv::Mat& sample : MakePositiveSamples(positive_images[i].prepared.grey, box, *window, augmentation, rng)) {
+      for (cv::Mat& sample : MakePositiveSamples(positive_images[i].prepared.pixels, box, *window, augmentation, rng)) {
         // A window without contrast gives every LBP code 255, as a bare wall does: no stage could
         // keep it without keeping every wall.
         cv::Scalar mean, deviation;
@@ -162,7 +179,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   std::vector<cv::Mat> hard_negatives;
   std::vector<LabelledImage> hard_images;
   for (const std::string& folder : flags.GetStrings("hard-negatives")) {
-    StatusOr<std::vector<LabelledImage>> images = LoadLabelledFolder(folder, 0, 1 << 20, static_cast<int>(max_side));
+    StatusOr<std::vector<LabelledImage>> images = LoadLabelledFolder(folder, 0, 1 << 20, static_cast<int>(max_side), *channel);
     if (!images.ok()) {
       std::cerr << "train-detector: " << images.status().message() << "\n";
       return 1;
@@ -178,7 +195,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   auto add_hard = [&](const LabelledImage& image, std::mt19937_64& rng) {
     for (const cv::Rect2d& box : image.other_boxes) {
       if (box.width < min_box_side || box.height < min_box_side) continue;
-      for (cv::Mat& sample : MakePositiveSamples(image.prepared.grey, box, *window, hard_augmentation, rng)) {
+      for (cv::Mat& sample : MakePositiveSamples(image.prepared.pixels, box, *window, hard_augmentation, rng)) {
         hard_negatives.push_back(std::move(sample));
       }
     }
@@ -191,11 +208,11 @@ int RunTrainDetector(const std::vector<std::string>& args) {
     return 1;
   }
   std::vector<BackgroundImage> backgrounds;
-  for (const LabelledImage& image : negative_images) backgrounds.push_back({image.path, image.prepared.grey, {}});
-  for (const LabelledImage& image : hard_images) backgrounds.push_back({image.path, image.prepared.grey, {}});
+  for (const LabelledImage& image : negative_images) backgrounds.push_back({image.path, image.prepared.pixels, {}});
+  for (const LabelledImage& image : hard_images) backgrounds.push_back({image.path, image.prepared.pixels, {}});
   if (!flags.GetBool("no-masked-negatives")) {
     for (const LabelledImage& image : positive_images) {
-      BackgroundImage background{image.path, image.prepared.grey, {}};
+      BackgroundImage background{image.path, image.prepared.pixels, {}};
       for (const cv::Rect2d& box : image.boxes) {
         // Masked generously: a window over part of the object is not a background either.
         background.object_boxes.push_back(cv::Rect(BoxAtWindowAspect(box, *window)));
@@ -226,6 +243,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
     std::cerr << "train-detector: " << result.status().message() << "\n";
     return 1;
   }
+  result->cascade.channel = *channel;
   {
     std::ofstream out(flags.GetString("out"), std::ios::binary);
     out << ToOpenCvXml(result->cascade);
@@ -242,6 +260,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   nlohmann::json summary = {{"class", class_name},
                             {"out", flags.GetString("out")},
                             {"window", {window->width, window->height}},
+                            {"channel", ToString(*channel)},
                             {"stages", result->cascade.stages.size()},
                             {"weak_classifiers", weak},
                             {"boxes", boxes},

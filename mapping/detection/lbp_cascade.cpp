@@ -60,6 +60,42 @@ std::string FloatText(double value) {
 
 }  // namespace
 
+const char* ToString(CascadeChannel channel) {
+  switch (channel) {
+    case CascadeChannel::kGrey: return "grey";
+    case CascadeChannel::kRedness: return "redness";
+  }
+  return "unknown";
+}
+
+StatusOr<CascadeChannel> CascadeChannelFromString(const std::string& name) {
+  for (CascadeChannel c : {CascadeChannel::kGrey, CascadeChannel::kRedness}) {
+    if (name == ToString(c)) return c;
+  }
+  return Status::Error("unknown channel '" + name + "' (grey or redness)");
+}
+
+namespace {
+
+StatusOr<CascadeChannel> ChannelOf(const cv::FileStorage& storage) {
+  const cv::FileNode node = storage["richmap_channel"];
+  if (node.empty()) return CascadeChannel::kGrey;
+  if (!node.isString()) return Status::Error("<richmap_channel> is not a name");
+  return CascadeChannelFromString(static_cast<std::string>(node));
+}
+
+}  // namespace
+
+StatusOr<CascadeChannel> CascadeChannelOfXml(const std::string& xml_text) {
+  try {
+    cv::FileStorage storage(xml_text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    if (!storage.isOpened()) return Status::Error("not readable as OpenCV XML");
+    return ChannelOf(storage);
+  } catch (const cv::Exception& e) {
+    return Status::Error(std::string("cannot read the cascade: ") + e.what());
+  }
+}
+
 std::string ToOpenCvXml(const LbpCascade& cascade) {
   // Only the features some stump uses are written, renumbered in order of first use.
   std::map<int, int> renumbered;
@@ -102,7 +138,11 @@ std::string ToOpenCvXml(const LbpCascade& cascade) {
     out << "    <_>\n      <rect>\n        " << f.x << ' ' << f.y << ' ' << f.block_width << ' ' << f.block_height
         << "</rect></_>\n";
   }
-  out << "  </features>\n</cascade>\n</opencv_storage>\n";
+  out << "  </features>\n</cascade>\n";
+  if (cascade.channel != CascadeChannel::kGrey) {
+    out << "<richmap_channel>" << ToString(cascade.channel) << "</richmap_channel>\n";
+  }
+  out << "</opencv_storage>\n";
   return out.str();
 }
 
@@ -116,6 +156,9 @@ StatusOr<LbpCascade> FromOpenCvXml(const std::string& xml_text) {
     if (root.empty()) return Status::Error("not an OpenCV cascade: no <cascade> node");
     if (static_cast<std::string>(root["featureType"]) != "LBP") return Status::Error("not an LBP cascade (featureType)");
     if (static_cast<std::string>(root["stageType"]) != "BOOST") return Status::Error("not a boosted cascade (stageType)");
+    StatusOr<CascadeChannel> channel = ChannelOf(storage);
+    if (!channel.ok()) return channel.status();
+    cascade.channel = *channel;
     cascade.window_width = static_cast<int>(root["width"]);
     cascade.window_height = static_cast<int>(root["height"]);
     if (cascade.window_width < 3 || cascade.window_height < 3 || cascade.window_width > 512 ||

@@ -51,8 +51,20 @@ struct LbpTrainingRecord {
   int max_weak_count = 100;
 };
 
+// The one channel a cascade looks at, made from the camera's colour image. OpenCV's cascades see
+// grey; `kRedness` is how far a pixel's hue is red and saturated, which grey cannot tell: an
+// extinguisher is the one red cylinder in a grey corridor, and its grey shape is shared with
+// hose cabinets, door frames and bins (docs/benchmarks.md, Detection). The XML records it in a
+// top-level <richmap_channel> after <cascade>, which cv::CascadeClassifier does not read: a
+// redness model loads there unmodified and gives the same detections when given the redness image.
+enum class CascadeChannel : std::uint8_t { kGrey = 0, kRedness = 1 };
+const char* ToString(CascadeChannel channel);
+// "grey" or "redness"; an error naming the text for anything else.
+StatusOr<CascadeChannel> CascadeChannelFromString(const std::string& name);
+
 struct LbpCascade {
   int window_width = 0, window_height = 0;
+  CascadeChannel channel = CascadeChannel::kGrey;
   std::vector<LbpFeature> features;
   std::vector<LbpStage> stages;
   LbpTrainingRecord training;
@@ -84,5 +96,7 @@ std::string ToOpenCvXml(const LbpCascade& cascade);
 // Our own reader of that XML (for tools that need the stages, e.g. the trainer resuming or
 // tests); a file that is not an LBP stump cascade is an error saying why.
 StatusOr<LbpCascade> FromOpenCvXml(const std::string& xml_text);
+// Only the channel of such a file (grey when it names none, as OpenCV's own files).
+StatusOr<CascadeChannel> CascadeChannelOfXml(const std::string& xml_text);
 
 }  // namespace richmap

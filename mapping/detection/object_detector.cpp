@@ -47,7 +47,10 @@ StatusOr<std::unique_ptr<CascadeDetector>> CascadeDetector::FromXml(const std::s
   if (xml_text.find("<cascade") == std::string::npos) {
     return Status::Error("detector: not an OpenCV cascade (XML with a <cascade> node)");
   }
+  StatusOr<CascadeChannel> channel = CascadeChannelOfXml(xml_text);
+  if (!channel.ok()) return Status::Error("detector: " + channel.status().message());
   std::unique_ptr<CascadeDetector> detector(new CascadeDetector(object_class, options));
+  detector->channel_ = *channel;
   try {
     cv::FileStorage storage(xml_text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     if (!storage.isOpened() || !detector->impl_->classifier.read(storage.getFirstTopLevelNode()) ||
@@ -62,25 +65,25 @@ StatusOr<std::unique_ptr<CascadeDetector>> CascadeDetector::FromXml(const std::s
 
 StatusOr<std::vector<Detection>> CascadeDetector::Detect(const cv::Mat& bgr) {
   if (bgr.empty() || bgr.type() != CV_8UC3) return Status::Error("detector: expected an 8-bit BGR image");
-  return DetectPrepared(PrepareForDetection(bgr, 0).grey);
+  return DetectPrepared(PrepareForDetection(bgr, 0, channel_).pixels);
 }
 
 cv::Size CascadeDetector::window() const { return impl_->classifier.getOriginalWindowSize(); }
 
-StatusOr<std::vector<cv::Rect>> CascadeDetector::Candidates(const cv::Mat& grey) {
-  if (grey.empty() || grey.type() != CV_8UC1) return Status::Error("detector: expected an 8-bit grey image");
+StatusOr<std::vector<cv::Rect>> CascadeDetector::Candidates(const cv::Mat& pixels) {
+  if (pixels.empty() || pixels.type() != CV_8UC1) return Status::Error("detector: expected an 8-bit one-channel image");
   std::vector<cv::Rect> boxes;
   std::vector<int> neighbours;
-  impl_->classifier.detectMultiScale(grey, boxes, neighbours, options_.scale_factor, 0, 0,
+  impl_->classifier.detectMultiScale(pixels, boxes, neighbours, options_.scale_factor, 0, 0,
                                      cv::Size(options_.min_size_pixels, options_.min_size_pixels));
   return boxes;
 }
 
-StatusOr<std::vector<Detection>> CascadeDetector::DetectPrepared(const cv::Mat& grey) {
-  if (grey.empty() || grey.type() != CV_8UC1) return Status::Error("detector: expected an 8-bit grey image");
+StatusOr<std::vector<Detection>> CascadeDetector::DetectPrepared(const cv::Mat& pixels) {
+  if (pixels.empty() || pixels.type() != CV_8UC1) return Status::Error("detector: expected an 8-bit one-channel image");
   std::vector<cv::Rect> boxes;
   std::vector<int> neighbours;
-  impl_->classifier.detectMultiScale(grey, boxes, neighbours, options_.scale_factor, options_.min_neighbors, 0,
+  impl_->classifier.detectMultiScale(pixels, boxes, neighbours, options_.scale_factor, options_.min_neighbors, 0,
                                      cv::Size(options_.min_size_pixels, options_.min_size_pixels));
   std::vector<Detection> detections;
   for (std::size_t i = 0; i < boxes.size(); ++i) {

@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "mapping/common/status.h"
+#include "mapping/detection/lbp_cascade.h"
 
 namespace richmap {
 
@@ -51,11 +52,13 @@ class CascadeDetector : public ObjectDetector {
   static StatusOr<std::unique_ptr<CascadeDetector>> FromXml(const std::string& xml_text, ObjectClass object_class,
                                                             const CascadeDetectorOptions& options);
   StatusOr<std::vector<Detection>> Detect(const cv::Mat& bgr) override;
-  // On an image already prepared as PrepareForDetection does (grey, equalised).
-  StatusOr<std::vector<Detection>> DetectPrepared(const cv::Mat& grey);
+  // On an image already prepared as PrepareForDetection does with channel().
+  StatusOr<std::vector<Detection>> DetectPrepared(const cv::Mat& pixels);
   // Every window the cascade accepts, before grouping (for curves over min_neighbors).
-  StatusOr<std::vector<cv::Rect>> Candidates(const cv::Mat& grey);
+  StatusOr<std::vector<cv::Rect>> Candidates(const cv::Mat& pixels);
   cv::Size window() const;
+  // What the model looks at, as its XML says (grey unless it names another).
+  CascadeChannel channel() const { return channel_; }
 
  private:
   CascadeDetector(ObjectClass object_class, const CascadeDetectorOptions& options);
@@ -63,6 +66,7 @@ class CascadeDetector : public ObjectDetector {
   std::shared_ptr<Impl> impl_;
   ObjectClass object_class_;
   CascadeDetectorOptions options_;
+  CascadeChannel channel_ = CascadeChannel::kGrey;
 };
 
 // Several detectors (one cascade per class) run on the same image, their boxes together.

@@ -9,27 +9,57 @@
 
 namespace richmap {
 
-PreparedImage PrepareForDetection(const cv::Mat& image, int max_side_pixels) {
+namespace {
+
+cv::Mat Redness(const cv::Mat& image) {
+  cv::Mat redness(image.size(), CV_8UC1, cv::Scalar(0));
+  if (image.channels() < 3 || image.depth() != CV_8U) return redness;
+  const int step = image.channels();
+  for (int y = 0; y < image.rows; ++y) {
+    const std::uint8_t* in = image.ptr<std::uint8_t>(y);
+    std::uint8_t* out = redness.ptr<std::uint8_t>(y);
+    for (int x = 0; x < image.cols; ++x, in += step) {
+      const int b = in[0], g = in[1], r = in[2];
+      // ratio = (R - max(G, B)) / max(R, 64), mapped 0.35 -> 0 and 0.65 -> 255.
+      const int excess = r - std::max(g, b);
+      const int denominator = std::max(r, 64);
+      const int level = (255 * (100 * excess - 35 * denominator)) / (30 * denominator);
+      out[x] = static_cast<std::uint8_t>(std::clamp(level, 0, 255));
+    }
+  }
+  return redness;
+}
+
+}  // namespace
+
+PreparedImage PrepareForDetection(const cv::Mat& image, int max_side_pixels, CascadeChannel channel) {
   PreparedImage prepared;
-  cv::Mat grey;
-  if (image.channels() == 3) {
-    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  cv::Mat pixels;
+  if (channel == CascadeChannel::kRedness) {
+    pixels = Redness(image);
+  } else if (image.channels() == 3) {
+    cv::cvtColor(image, pixels, cv::COLOR_BGR2GRAY);
   } else if (image.channels() == 4) {
-    cv::cvtColor(image, grey, cv::COLOR_BGRA2GRAY);
+    cv::cvtColor(image, pixels, cv::COLOR_BGRA2GRAY);
   } else {
-    grey = image;
+    pixels = image;
   }
-  if (grey.depth() != CV_8U) {
+  if (pixels.depth() != CV_8U) {
     cv::Mat eight;
-    cv::normalize(grey, eight, 0, 255, cv::NORM_MINMAX, CV_8U);
-    grey = eight;
+    cv::normalize(pixels, eight, 0, 255, cv::NORM_MINMAX, CV_8U);
+    pixels = eight;
   }
-  const int side = std::max(grey.cols, grey.rows);
+  const int side = std::max(pixels.cols, pixels.rows);
   if (max_side_pixels > 0 && side > max_side_pixels) {
     prepared.scale = static_cast<double>(max_side_pixels) / side;
-    cv::resize(grey, grey, cv::Size(), prepared.scale, prepared.scale, cv::INTER_AREA);
+    cv::resize(pixels, pixels, cv::Size(), prepared.scale, prepared.scale, cv::INTER_AREA);
   }
-  cv::equalizeHist(grey, prepared.grey);
+  // Redness is an absolute measure (0 is "not red"); stretching it would make noise of a red-less image.
+  if (channel == CascadeChannel::kGrey) {
+    cv::equalizeHist(pixels, prepared.pixels);
+  } else {
+    prepared.pixels = pixels;
+  }
   return prepared;
 }
 

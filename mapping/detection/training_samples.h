@@ -4,8 +4,8 @@
 // (mirror, small rotation and perspective, shift and scale, brightness, contrast, blur, noise),
 // all from one seeded generator so a training run can be repeated exactly.
 //
-// Images are prepared once, the way CascadeDetector prepares a frame before detection (grey,
-// histogram-equalised, at most `max_side_pixels`), so training sees what detection will see.
+// Images are prepared once, the way CascadeDetector prepares a frame before detection (the
+// cascade's channel, at most `max_side_pixels`), so training sees what detection will see.
 
 #include <cstdint>
 #include <random>
@@ -15,15 +15,26 @@
 #include <opencv2/core.hpp>
 
 #include "mapping/common/status.h"
+#include "mapping/detection/lbp_cascade.h"
 
 namespace richmap {
 
-// Grey and equalised; `scale` is how much the image was shrunk (prepared = original * scale).
+// The cascade's channel, CV_8UC1; `scale` is how much the image was shrunk (prepared = original * scale).
+//  - grey: histogram-equalised grey;
+//  - redness: how red and saturated, from ratio = (R - max(G, B)) / max(R, 64): 0 up to 0.35, 255
+//    from 0.65, linear between. The floor on R keeps dark pixels, whose hue is JPEG noise, from
+//    counting as red. The ramp puts an absolute level into the channel, which MB-LBP cannot see
+//    (its codes compare blocks, so a face's faint redness looks like an extinguisher's strong one):
+//    skin (0.2-0.4), wood and pink stay near 0, a painted red body reaches 255, in shade as well.
+//    A grey image has no red at all.
+//    Computed before shrinking, so a small red part averages with its surroundings as it would
+//    in a coarser camera.
 struct PreparedImage {
-  cv::Mat grey;
+  cv::Mat pixels;
   double scale = 1.0;
 };
-PreparedImage PrepareForDetection(const cv::Mat& bgr_or_grey, int max_side_pixels);
+PreparedImage PrepareForDetection(const cv::Mat& bgr_or_grey, int max_side_pixels,
+                                  CascadeChannel channel = CascadeChannel::kGrey);
 
 // A YOLO label line: "class cx cy w h", all but the class relative to the image size.
 struct YoloBox {

@@ -171,6 +171,47 @@ TEST_CASE("The cascade XML reads back as written, and foreign or truncated XML i
   CHECK(!CascadeDetector::FromXml("garbage", ObjectClass::kGasCylinder, {}).ok());
 }
 
+TEST_CASE("A redness cascade names its channel in the XML, loads in stock OpenCV, and sees red, not skin or grey",
+          "[mapping][detection]") {
+  TrainingResult result = TrainSmall({12, 24}, 2);
+  result.cascade.channel = CascadeChannel::kRedness;
+  const std::string xml = ToOpenCvXml(result.cascade);
+  StatusOr<LbpCascade> back = FromOpenCvXml(xml);
+  REQUIRE(back.ok());
+  CHECK(back->channel == CascadeChannel::kRedness);
+  {
+    cv::CascadeClassifier opencv;  // the extra node is after <cascade>, which is all OpenCV reads
+    cv::FileStorage storage(xml, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    REQUIRE(opencv.read(storage.getFirstTopLevelNode()));
+    CHECK(opencv.getOriginalWindowSize() == cv::Size(12, 24));
+  }
+  StatusOr<std::unique_ptr<CascadeDetector>> detector = CascadeDetector::FromXml(xml, ObjectClass::kFireExtinguisher, {});
+  REQUIRE(detector.ok());
+  CHECK((*detector)->channel() == CascadeChannel::kRedness);
+  // A grey model says nothing, as OpenCV's own files.
+  CHECK(*CascadeChannelOfXml(ToOpenCvXml(TrainSmall({12, 24}, 2).cascade)) == CascadeChannel::kGrey);
+  std::string foreign = xml;
+  foreign.replace(foreign.find(">redness<"), 9, ">infrared<");
+  CHECK_THAT(FromOpenCvXml(foreign).status().message(), Catch::Contains("infrared"));
+  CHECK(!CascadeDetector::FromXml(foreign, ObjectClass::kFireExtinguisher, {}).ok());
+
+  // Painted red (lit and in shade) is bright; skin, wood, pink, white, black and grey are 0.
+  const std::vector<cv::Vec3b> colours_bgr = {{40, 35, 200}, {30, 25, 110}, {140, 172, 224}, {60, 100, 150},
+                                              {180, 150, 255}, {250, 250, 250}, {10, 10, 10}, {128, 128, 128}};
+  cv::Mat image(1, static_cast<int>(colours_bgr.size()), CV_8UC3);
+  for (std::size_t k = 0; k < colours_bgr.size(); ++k) image.at<cv::Vec3b>(0, static_cast<int>(k)) = colours_bgr[k];
+  const cv::Mat redness = PrepareForDetection(image, 0, CascadeChannel::kRedness).pixels;
+  REQUIRE(redness.type() == CV_8UC1);
+  CHECK(redness.at<std::uint8_t>(0, 0) == 255);
+  CHECK(redness.at<std::uint8_t>(0, 1) == 255);
+  for (int k = 2; k < redness.cols; ++k) {
+    INFO("colour " << k);
+    CHECK(redness.at<std::uint8_t>(0, k) == 0);
+  }
+  cv::Mat grey(4, 4, CV_8UC1, cv::Scalar(200));
+  CHECK(cv::countNonZero(PrepareForDetection(grey, 0, CascadeChannel::kRedness).pixels) == 0);
+}
+
 TEST_CASE("Training stops with a reason when the positives are too few or the window does not fit",
           "[mapping][detection]") {
   std::mt19937_64 rng(3);
