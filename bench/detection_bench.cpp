@@ -1,6 +1,7 @@
 // detection_bench: how fast the shipped simulator cascades run on the front camera's frames
-// (1280x720), on one core: the whole frame, and the band of rows the laser's beams land in (what
-// the live detection worker searches).
+// (1280x720), on one core: the whole frame; the band of rows the laser's beams land in, at every
+// scale; and around the beams, each scale only where a beam's depth makes an object that size
+// (DetectAtBeams, what the live detection worker runs).
 //   build/bench/detection_bench [MODELS_DIR] [FRAMES] [SCALE_FACTOR] [BAND_MARGIN_FRACTION]
 #include <chrono>
 #include <cstdio>
@@ -44,7 +45,12 @@ int main(int argc, char** argv) {
   sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), options, 1);
   const RigCalibration rig = sim::TrueCalibration(options);
   const BeamProjector projector(CameraModel(rig.visible->intrinsics), rig.visible->camera_from_laser, {});
-  std::vector<std::pair<cv::Mat, std::pair<int, int>>> frames;
+  struct Frame {
+    cv::Mat bgr;
+    std::pair<int, int> band;
+    LaserHints hints;
+  };
+  std::vector<Frame> frames;
   std::optional<LaserScan> scan;
   while (static_cast<int>(frames.size()) < wanted) {
     for (const SensorMessage& m : simulator.Step()) {
@@ -53,27 +59,31 @@ int main(int argc, char** argv) {
       if (!frame || !scan) continue;
       StatusOr<cv::Mat> bgr = DecodeCameraFrame(*frame);
       if (!bgr.ok()) continue;
-      const auto [t, b] = LaserBandRows(projector.Project(*scan), bgr->rows, band_margin);
-      frames.push_back({*bgr, {t, b}});
+      const std::vector<ProjectedBeam> beams = projector.Project(*scan);
+      frames.push_back({*bgr, LaserBandRows(beams, bgr->rows, band_margin), projector.HintsForDetector(beams)});
     }
   }
-  auto time = [&](bool band) {
+  enum class Mode { kFullFrame, kBand, kAtBeams };
+  auto time = [&](Mode mode) {
     std::size_t boxes = 0;
     double rows = 0;
     const auto start = std::chrono::steady_clock::now();
-    for (const auto& [bgr, rows_band] : frames) {
+    for (const Frame& f : frames) {
       StatusOr<std::vector<Detection>> found =
-          band ? DetectInBand(detector, bgr, rows_band.first, rows_band.second) : detector.Detect(bgr);
+          mode == Mode::kBand      ? DetectInBand(detector, f.bgr, f.band.first, f.band.second)
+          : mode == Mode::kAtBeams ? detector.DetectAtBeams(f.bgr, f.hints)
+                                   : detector.Detect(f.bgr);
       boxes += found.ok() ? found->size() : 0;
-      rows += band ? rows_band.second - rows_band.first : bgr.rows;
+      rows += mode == Mode::kFullFrame ? f.bgr.rows : f.band.second - f.band.first;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%-10s %4zu frames 1280x720 (%.0f rows searched on average): %.1f ms/frame, %.1f frames/s on one core, %zu boxes\n",
-                band ? "band" : "full frame", frames.size(), rows / frames.size(), 1000.0 * seconds / frames.size(),
-                frames.size() / seconds, boxes);
+    const char* name = mode == Mode::kBand ? "band" : mode == Mode::kAtBeams ? "at beams" : "full frame";
+    std::printf("%-10s %4zu frames 1280x720 (%.0f rows in the band on average): %.1f ms/frame, %.1f frames/s on one core, %zu boxes\n",
+                name, frames.size(), rows / frames.size(), 1000.0 * seconds / frames.size(), frames.size() / seconds, boxes);
   };
   std::printf("scale factor %.2f, band margin %.2f of the height\n", detector_options.scale_factor, band_margin);
-  time(false);
-  time(true);
+  time(Mode::kFullFrame);
+  time(Mode::kBand);
+  time(Mode::kAtBeams);
   return 0;
 }

@@ -49,11 +49,6 @@ DetectionWorkerCounters DetectionWorker::counters() const {
   return counters_;
 }
 
-std::pair<int, int> DetectionWorker::Band(const CameraFrame& frame, const std::optional<LaserScan>& scan) const {
-  if (!projector_ || !scan) return {0, frame.height};
-  return LaserBandRows(projector_->Project(*scan), frame.height, options_.band_margin_fraction);
-}
-
 void DetectionWorker::Run() {
   for (;;) {
     std::pair<CameraFrame, std::optional<LaserScan>> job;
@@ -69,8 +64,8 @@ void DetectionWorker::Run() {
     StatusOr<cv::Mat> bgr = DecodeCameraFrame(frame);
     StatusOr<std::vector<Detection>> found = bgr.status();
     if (bgr.ok()) {
-      const auto [top, bottom] = Band(frame, job.second);
-      found = DetectInBand(*detector_, *bgr, top, bottom);
+      found = projector_ && job.second ? detector_->DetectAtBeams(*bgr, projector_->HintsForDetector(projector_->Project(*job.second)))
+                                       : detector_->Detect(*bgr);
     }
     const double milliseconds =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();

@@ -5,9 +5,9 @@
 // counted) — the map wants the newest view, not a backlog. Frames closer together than
 // min_interval_seconds are skipped (counted apart: a stride, not a loss).
 //
-// Each frame is searched only on the band of rows where the newest scan's beams land in the
-// image (widened by the tallest object the window must hold), since fusion only uses boxes a
-// beam hits; without a recent scan the whole frame is searched.
+// Each frame is searched only around where the newest scan's beams land in the image, each
+// scale only about the beams whose depth makes an object that size (DetectAtBeams), since fusion
+// only uses boxes a beam hits; without a recent scan the whole frame is searched.
 
 #include <condition_variable>
 #include <functional>
@@ -26,8 +26,7 @@ namespace richmap::cli {
 
 struct DetectionWorkerOptions {
   double min_interval_seconds = 0.2;   // at most 5 detections a second: half a core (docs/benchmarks.md)
-  double band_margin_fraction = kDetectionBandMarginFraction;
-  double max_scan_age_seconds = 0.2;   // an older scan does not choose the band
+  double max_scan_age_seconds = kDetectionScanMaxAgeSeconds;  // an older scan does not say where to search
 };
 
 struct DetectionWorkerCounters {
@@ -53,7 +52,6 @@ class DetectionWorker {
 
  private:
   void Run();
-  std::pair<int, int> Band(const CameraFrame& frame, const std::optional<LaserScan>& scan) const;
 
   std::shared_ptr<ObjectDetector> detector_;
   std::optional<BeamProjector> projector_;

@@ -28,10 +28,35 @@ struct Detection {
   float score = 0.0f;     // detector-specific confidence, higher is surer
 };
 
+// Where the laser's beams land in a camera image and how far away the surface each hit is
+// (along the optical axis), with the camera's vertical focal length: enough to say where a box
+// fusion can use must lie (it holds a beam's pixel) and how tall it can be there (an object of
+// its class at that beam's depth).
+struct BeamHint {
+  cv::Point2f pixel;
+  float depth_meters = 0.0f;
+};
+struct LaserHints {
+  std::vector<BeamHint> beams;
+  double focal_length_y_pixels = 0.0;
+};
+
+// How tall an object of a class stands, from the smallest to the largest one made: gas
+// cylinders from a 0.3 m camping bottle to a 1.8 m industrial one, extinguishers from a 1 kg
+// car unit to a wheeled 50 kg one.
+struct HeightRangeMeters {
+  double min = 0.0, max = 0.0;
+};
+HeightRangeMeters PlausibleHeight(ObjectClass object_class);
+
 class ObjectDetector {
  public:
   virtual ~ObjectDetector() = default;
   virtual StatusOr<std::vector<Detection>> Detect(const cv::Mat& bgr) = 0;
+  // The boxes fusion can use: those holding a beam's pixel, sized for an object of their class
+  // at that beam's depth. With no beams in view, Detect on the whole image. This default searches
+  // the band of rows the beams span, at every scale (DetectInBand).
+  virtual StatusOr<std::vector<Detection>> DetectAtBeams(const cv::Mat& bgr, const LaserHints& hints);
 };
 
 // The ratio between the scales the live path searches. 1.25 runs 1280x720 at 33 frames a
@@ -44,6 +69,12 @@ struct CascadeDetectorOptions {
   double scale_factor = 1.1;
   int min_neighbors = 3;
   int min_size_pixels = 24;
+  // DetectAtBeams: the window's height over the object's, from the least to the most. A training
+  // crop frames the labelled box at the window's aspect, so the window is at least as tall as the
+  // object and taller when the box is wider than the window; the cascade also fires a scale or
+  // two either side of the true one.
+  double min_window_per_object_height = 0.75;
+  double max_window_per_object_height = 1.5;
   Status Validate() const;
 };
 
@@ -52,6 +83,11 @@ class CascadeDetector : public ObjectDetector {
   static StatusOr<std::unique_ptr<CascadeDetector>> FromXml(const std::string& xml_text, ObjectClass object_class,
                                                             const CascadeDetectorOptions& options);
   StatusOr<std::vector<Detection>> Detect(const cv::Mat& bgr) override;
+  // Each scale of the pyramid is searched only around the beams whose depth makes an object of
+  // this class that size, and only where a window holds such a beam's pixel: at a small scale
+  // (a far object) a few rows about the far beams, at a large one the near beams. The candidates
+  // of all scales are then grouped as OpenCV groups them.
+  StatusOr<std::vector<Detection>> DetectAtBeams(const cv::Mat& bgr, const LaserHints& hints) override;
   // On an image already prepared as PrepareForDetection does with channel().
   StatusOr<std::vector<Detection>> DetectPrepared(const cv::Mat& pixels);
   // Every window the cascade accepts, before grouping (for curves over min_neighbors).
@@ -74,6 +110,7 @@ class MultiDetector : public ObjectDetector {
  public:
   explicit MultiDetector(std::vector<std::shared_ptr<ObjectDetector>> detectors) : detectors_(std::move(detectors)) {}
   StatusOr<std::vector<Detection>> Detect(const cv::Mat& bgr) override;
+  StatusOr<std::vector<Detection>> DetectAtBeams(const cv::Mat& bgr, const LaserHints& hints) override;
   bool empty() const { return detectors_.empty(); }
 
  private:

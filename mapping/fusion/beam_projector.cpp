@@ -82,6 +82,17 @@ std::optional<float> SampleTemperatureCelsius(const ThermalFrame& frame, const E
   return values[n / 2];
 }
 
+LaserHints BeamProjector::HintsForDetector(const std::vector<ProjectedBeam>& beams) const {
+  LaserHints hints;
+  hints.focal_length_y_pixels = camera_.intrinsics().fy;
+  for (const ProjectedBeam& beam : beams) {
+    if (!beam.visible) continue;
+    hints.beams.push_back({cv::Point2f(static_cast<float>(beam.pixel.x()), static_cast<float>(beam.pixel.y())),
+                           static_cast<float>(beam.depth_meters)});
+  }
+  return hints;
+}
+
 std::pair<int, int> LaserBandRows(const std::vector<ProjectedBeam>& beams, int image_height, double margin_fraction) {
   double top = 1e9, bottom = -1e9;
   for (const ProjectedBeam& beam : beams) {

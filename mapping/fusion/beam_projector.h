@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include "mapping/calibration/camera_model.h"
+#include "mapping/detection/object_detector.h"
 #include "mapping/sensor/laser_scan.h"
 #include "mapping/sensor/thermal_frame.h"
 
@@ -28,6 +29,8 @@ struct BeamProjectorOptions {
   double max_range_meters = 30.0;
   Status Validate() const;
 };
+
+constexpr double kDetectionScanMaxAgeSeconds = 0.2;
 
 struct ProjectedBeam {
   int beam = 0;
@@ -44,6 +47,11 @@ class BeamProjector {
 
   // One entry per beam that lands in the image (visible or hidden), in beam order.
   std::vector<ProjectedBeam> Project(const LaserScan& scan) const;
+
+  // The visible beams, as a detector searches around them (ObjectDetector::DetectAtBeams), from
+  // a scan at most kDetectionScanMaxAgeSeconds from the frame: at 1 m/s and 30°/s an older one
+  // points the search a window's width away from where things now are.
+  LaserHints HintsForDetector(const std::vector<ProjectedBeam>& beams) const;
 
   // camera_from_laser from the two mountings on the robot.
   static Eigen::Isometry3d CameraFromLaser(const Mounting& robot_from_camera_body, const Mounting& robot_from_laser);

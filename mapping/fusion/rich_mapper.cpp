@@ -183,6 +183,7 @@ StatusOr<int> RichMapper::Add(const SensorMessage& message) {
     }
     if (const auto* scan = std::get_if<LaserScan>(&message)) {
       waiting_.push_back(*scan);
+      newest_scan_ = *scan;
     } else if (const auto* odometry = std::get_if<Odometry>(&message)) {
       odometry_.push_back(*odometry);
       while (odometry_.size() > 256) odometry_.pop_front();
@@ -236,7 +237,12 @@ Status RichMapper::AddCamera(const CameraFrame& frame) {
     if (!detector_) return Status::Ok();  // nothing to detect with: the frame adds nothing
     StatusOr<cv::Mat> bgr = DecodeCameraFrame(frame);
     if (!bgr.ok()) return refuse(bgr.status().message());
-    StatusOr<std::vector<Detection>> found = detector_->Detect(*bgr);
+    // Around the newest scan's beams when it is of this frame's time, as the live worker searches.
+    const bool hinted = visible_projector_ && newest_scan_ &&
+                        std::abs(newest_scan_->stamp_seconds - frame.stamp_seconds) <= kDetectionScanMaxAgeSeconds;
+    StatusOr<std::vector<Detection>> found =
+        hinted ? detector_->DetectAtBeams(*bgr, visible_projector_->HintsForDetector(visible_projector_->Project(*newest_scan_)))
+               : detector_->Detect(*bgr);
     if (!found.ok()) return refuse(found.status().message());
     boxes = std::move(found).value();
   }

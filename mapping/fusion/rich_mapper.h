@@ -184,6 +184,7 @@ class RichMapper {
   NearestInTime<DetectionFrame> detection_frames_;
   std::deque<Odometry> odometry_;  // the last second or so, for the odometry at a scan's stamp
   std::deque<LaserScan> waiting_;
+  std::optional<LaserScan> newest_scan_;  // where the detector searches a frame (DetectAtBeams)
   RbpfSlam slam_;
   TrajectoryLayers layers_;
   InstanceTracker tracker_;

@@ -2,6 +2,7 @@
 // SLAM, with detections from the simulator's ground truth (boxes of each object's visible
 // pixels) in place of a trained detector; instances scored against the true objects.
 
+#include <algorithm>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -12,6 +13,7 @@
 #include "drivers/simulator/simulator.h"
 #include "mapping/evaluation/trajectory_metrics.h"
 #include "mapping/detection/object_detector.h"
+#include "mapping/fusion/beam_projector.h"
 #include "mapping/fusion/object_fusion.h"
 #include "mapping/sensor/camera_frame.h"
 #include "mapping/fusion/rich_map.h"
@@ -100,6 +102,24 @@ void CheckWarehouseObjects(const BoxSource& boxes_for, double camera_rate_hz, in
   CHECK(seen >= min_objects_seen);
 }
 
+// The simulator's cascades from models/, with the options serve runs them with.
+MultiDetector ShippedSimulatorCascades() {
+  std::vector<std::shared_ptr<ObjectDetector>> cascades;
+  for (const auto& [object_class, file] : {std::pair{ObjectClass::kGasCylinder, "sim_gas_cylinder.xml"},
+                                            std::pair{ObjectClass::kFireExtinguisher, "sim_fire_extinguisher.xml"}}) {
+    std::ifstream in(std::string(RICHMAP_SOURCE_DIR) + "/models/" + file);
+    REQUIRE(in.good());
+    std::stringstream xml;
+    xml << in.rdbuf();
+    CascadeDetectorOptions live;
+    live.scale_factor = kLiveDetectorScaleFactor;
+    StatusOr<std::unique_ptr<CascadeDetector>> detector = CascadeDetector::FromXml(xml.str(), object_class, live);
+    REQUIRE(detector.ok());
+    cascades.push_back(std::move(detector).value());
+  }
+  return MultiDetector(cascades);
+}
+
 TEST_CASE("Every object the robot saw becomes one instance near its true position, and none appears elsewhere",
           "[mapping][fusion][integration]") {
   // 10 frames a second: enough views, a third of the rendering.
@@ -110,34 +130,21 @@ TEST_CASE("Every object the robot saw becomes one instance near its true positio
 
 TEST_CASE("With the shipped cascades alone, not the simulator's truth, every object seen is one instance in its place",
           "[mapping][fusion][integration][detection]") {
-  std::vector<std::shared_ptr<ObjectDetector>> cascades;
-  for (const auto& [object_class, file] : {std::pair{ObjectClass::kGasCylinder, "sim_gas_cylinder.xml"},
-                                            std::pair{ObjectClass::kFireExtinguisher, "sim_fire_extinguisher.xml"}}) {
-    std::ifstream in(std::string(RICHMAP_SOURCE_DIR) + "/models/" + file);
-    REQUIRE(in.good());
-    std::stringstream xml;
-    xml << in.rdbuf();
-    CascadeDetectorOptions live;  // as serve runs them
-    live.scale_factor = kLiveDetectorScaleFactor;
-    StatusOr<std::unique_ptr<CascadeDetector>> detector = CascadeDetector::FromXml(xml.str(), object_class, live);
-    REQUIRE(detector.ok());
-    cascades.push_back(std::move(detector).value());
-  }
-  MultiDetector detector(cascades);
+  MultiDetector detector = ShippedSimulatorCascades();
   int frames = 0, with_boxes = 0;
   CheckWarehouseObjects(
       [&](const sim::Simulator& simulator, const CameraFrame& frame, const std::optional<LaserScan>& scan) {
         StatusOr<cv::Mat> bgr = DecodeCameraFrame(frame);
         REQUIRE(bgr.ok());
-        // Only the band of rows the newest scan's beams land in, as the live worker searches.
-        std::pair<int, int> band{0, bgr->rows};
+        // Only around the newest scan's beams, each scale at the depths it fits, as the live worker searches.
+        LaserHints hints;
         if (scan) {
           const sim::SimulatorOptions& o = simulator.options();
           const BeamProjector projector(CameraModel(o.camera.intrinsics),
                                         BeamProjector::CameraFromLaser(o.camera.mounting, scan->robot_from_laser), {});
-          band = LaserBandRows(projector.Project(*scan), bgr->rows);
+          hints = projector.HintsForDetector(projector.Project(*scan));
         }
-        StatusOr<std::vector<Detection>> found = DetectInBand(detector, *bgr, band.first, band.second);
+        StatusOr<std::vector<Detection>> found = detector.DetectAtBeams(*bgr, hints);
         REQUIRE(found.ok());
         ++frames;
         with_boxes += !found->empty();
@@ -146,6 +153,72 @@ TEST_CASE("With the shipped cascades alone, not the simulator's truth, every obj
       5.0, 6);
   INFO(with_boxes << " of " << frames << " frames had boxes");
   CHECK(with_boxes > 0);
+}
+
+TEST_CASE("Searching around the beams finds the objects the beams hit, as the whole frame does, and none at depths "
+          "no object of the class could have", "[mapping][fusion][detection]") {
+  MultiDetector detector = ShippedSimulatorCascades();
+  sim::SimulatorOptions options;
+  options.thermal.enabled = false;
+  options.camera.rate_hz = 2.0;
+  sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), options, 1);
+  const RigCalibration rig = sim::TrueCalibration(options);
+  const BeamProjector projector(CameraModel(rig.visible->intrinsics), rig.visible->camera_from_laser, {});
+  auto overlaps = [](const cv::Rect2d& a, const cv::Rect2d& b) { return (a & b).area() >= 0.5 * (a | b).area(); };
+  auto hits = [](const std::vector<Detection>& found, const Detection& truth) {
+    for (const Detection& d : found) {
+      if (d.object_class == truth.object_class && (d.box_pixels & truth.box_pixels).area() >= 0.5 * (d.box_pixels | truth.box_pixels).area()) return true;
+    }
+    return false;
+  };
+  int frames = 0, whole_frame_found = 0, at_beams_found = 0, too_far_found = 0;
+  std::optional<LaserScan> scan;
+  while (frames < 60) {
+    for (const SensorMessage& m : simulator.Step()) {
+      if (const auto* s = std::get_if<LaserScan>(&m)) scan = *s;
+      const auto* frame = std::get_if<CameraFrame>(&m);
+      if (!frame || !scan) continue;
+      StatusOr<cv::Mat> bgr = DecodeCameraFrame(*frame);
+      REQUIRE(bgr.ok());
+      ++frames;
+      const LaserHints hints = projector.HintsForDetector(projector.Project(*scan));
+      REQUIRE(!hints.beams.empty());
+      StatusOr<std::vector<Detection>> whole = detector.Detect(*bgr);
+      StatusOr<std::vector<Detection>> at_beams = detector.DetectAtBeams(*bgr, hints);
+      // The same beams, ten times as far: every object would look a tenth of its size there.
+      LaserHints too_far = hints;
+      for (BeamHint& b : too_far.beams) b.depth_meters *= 10.0f;
+      StatusOr<std::vector<Detection>> far = detector.DetectAtBeams(*bgr, too_far);
+      REQUIRE(whole.ok());
+      REQUIRE(at_beams.ok());
+      REQUIRE(far.ok());
+      for (const Detection& truth : simulator.last_camera_detections()) {
+        int beams_inside = 0;
+        for (const BeamHint& b : hints.beams) beams_inside += truth.box_pixels.contains(cv::Point2d(b.pixel.x, b.pixel.y));
+        // Objects the beams hit (what fusion can use), that the whole-frame search finds.
+        if (beams_inside < 3 || !hits(*whole, truth)) continue;
+        ++whole_frame_found;
+        at_beams_found += hits(*at_beams, truth);
+        too_far_found += hits(*far, truth);
+      }
+      // With no beams in view it is the whole-frame search.
+      StatusOr<std::vector<Detection>> no_hints = detector.DetectAtBeams(*bgr, LaserHints{});
+      REQUIRE(no_hints.ok());
+      REQUIRE(no_hints->size() == whole->size());
+      // (OpenCV's threads may list them in another order.)
+      for (const Detection& w : *whole) {
+        CHECK(std::any_of(no_hints->begin(), no_hints->end(), [&](const Detection& d) {
+          return d.object_class == w.object_class && overlaps(d.box_pixels, w.box_pixels);
+        }));
+      }
+      if (frames == 60) break;
+    }
+  }
+  INFO(whole_frame_found << " objects hit by beams found on the whole frame, " << at_beams_found << " around the beams, "
+                         << too_far_found << " with the beams ten times as far");
+  REQUIRE(whole_frame_found >= 20);
+  CHECK(at_beams_found >= 0.9 * whole_frame_found);
+  CHECK(too_far_found == 0);
 }
 
 }  // namespace
