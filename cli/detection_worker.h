@@ -25,7 +25,7 @@
 namespace richmap::cli {
 
 struct DetectionWorkerOptions {
-  double min_interval_seconds = 0.2;   // at most 5 detections a second: half a core (docs/benchmarks.md)
+  double min_interval_seconds = 0.2;   // at most 5 detections a second: a seventh of a core (docs/benchmarks.md)
   double max_scan_age_seconds = kDetectionScanMaxAgeSeconds;  // an older scan does not say where to search
 };
 

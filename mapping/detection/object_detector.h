@@ -59,10 +59,10 @@ class ObjectDetector {
   virtual StatusOr<std::vector<Detection>> DetectAtBeams(const cv::Mat& bgr, const LaserHints& hints);
 };
 
-// The ratio between the scales the live path searches. 1.25 runs 1280x720 at 33 frames a
-// second on one core (laser band) but, in the warehouse, splits two propane cylinders into two
-// instances each and misses one object; 1.1 keeps every object one instance, at 11 frames a
-// second (docs/benchmarks.md), which is why the live worker detects 5 frames a second.
+// The ratio between the scales the live path searches. 1.25 splits, in the warehouse, two
+// propane cylinders into two instances each and misses one object; 1.1 keeps every object one
+// instance, and searched around the beams (DetectAtBeams) runs 1280x720 at 37 frames a second
+// on one core (docs/benchmarks.md).
 constexpr double kLiveDetectorScaleFactor = 1.1;
 
 struct CascadeDetectorOptions {
