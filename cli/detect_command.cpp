@@ -121,7 +121,8 @@ int RunDetect(const std::vector<std::string>& args) {
   flags.String("out-json", "", "write the report here as well as to stdout");
   flags.String("out-dir", "", "write each image with its detections (red) and labels (green) drawn");
   flags.String("curve", "", "write the curve over min_neighbors to PREFIX.csv and PREFIX.png");
-  flags.Int("min-neighbors", 3, "a detection needs more than this many overlapping windows");
+  flags.Int("min-neighbors", 3, "a detection needs more than this many overlapping windows (default: the\n"
+            "                            operating point the model names, else 3)");
   flags.Double("scale-factor", 1.1, "ratio between the scales searched");
   flags.Int("min-size", 24, "smallest object searched, pixels of the image as prepared");
   flags.Int("max-side", 1280, "images are shrunk to at most this many pixels on their long side first");
@@ -140,6 +141,7 @@ int RunDetect(const std::vector<std::string>& args) {
   CascadeDetectorOptions detector_options;
   detector_options.scale_factor = flags.GetDouble("scale-factor");
   detector_options.min_neighbors = static_cast<int>(flags.GetInt("min-neighbors"));
+  detector_options.min_neighbors_from_model = !flags.WasGiven("min-neighbors");
   detector_options.min_size_pixels = static_cast<int>(flags.GetInt("min-size"));
   const long long max_side = flags.GetInt("max-side");
   const double min_iou = flags.GetDouble("min-iou");
@@ -203,7 +205,7 @@ int RunDetect(const std::vector<std::string>& args) {
     if (Status s = run_on(image, false); !s.ok()) return fail(s.message());
   }
 
-  const int min_neighbors = detector_options.min_neighbors;
+  const int min_neighbors = (*detector)->min_neighbors();
   std::vector<ScoredImage> scored = ScoredAt(runs, min_neighbors);
   const DetectionScores scores = ScoreDetections(scored, min_iou);
   nlohmann::json report = {{"model", flags.GetString("model")},

@@ -1,5 +1,7 @@
 #include "cli/fusion_flags.h"
 
+#include <optional>
+
 #include "cli/file_text.h"
 
 namespace richmap::cli {
@@ -14,19 +16,22 @@ void AddFusionFlags(Flags* flags) {
   flags->StringList("cascade",
                     "CLASS=FILE: a cascade XML for gas_cylinder or fire_extinguisher (repeat; default: the\n"
                     "                            shipped models/, the simulator's for --sim, the real-photo ones otherwise)");
-  flags->Int("min-neighbors", 3, "cascades: a detection needs more than this many overlapping windows");
+  flags->Int("min-neighbors", 3, "cascades: a detection needs more than this many overlapping windows\n"
+              "                            (default: the operating point each model names, else 3)");
   flags->String("models", "", "default cascades: simulator (trained on its renderings) or photos (real photos);\n"
                 "                            simulator for --sim, photos otherwise");
 }
 
 namespace {
 
+// min_neighbors: the caller's choice, or nullopt for each model's own operating point.
 StatusOr<std::shared_ptr<ObjectDetector>> LoadCascade(ObjectClass object_class, const std::string& path,
-                                                      int min_neighbors) {
+                                                      std::optional<int> min_neighbors) {
   StatusOr<std::string> xml = ReadTextFile(path);
   if (!xml.ok()) return xml.status();
   CascadeDetectorOptions options;
-  options.min_neighbors = min_neighbors;
+  if (min_neighbors) options.min_neighbors = *min_neighbors;
+  options.min_neighbors_from_model = !min_neighbors.has_value();
   options.scale_factor = kLiveDetectorScaleFactor;
   StatusOr<std::unique_ptr<CascadeDetector>> detector = CascadeDetector::FromXml(*xml, object_class, options);
   if (!detector.ok()) return Status::Error(path + ": " + detector.status().message());
@@ -99,7 +104,9 @@ StatusOr<FusionSetup> FusionFromFlags(const Flags& flags, std::optional<RigCalib
   }
   std::vector<std::shared_ptr<ObjectDetector>> detectors;
   for (const auto& [object_class, path] : models) {
-    StatusOr<std::shared_ptr<ObjectDetector>> detector = LoadCascade(object_class, path, static_cast<int>(min_neighbors));
+    StatusOr<std::shared_ptr<ObjectDetector>> detector =
+        LoadCascade(object_class, path,
+                    flags.WasGiven("min-neighbors") ? std::optional<int>(static_cast<int>(min_neighbors)) : std::nullopt);
     if (!detector.ok()) return detector.status();
     detectors.push_back(*detector);
     if (!setup.detector_description.empty()) setup.detector_description += ", ";

@@ -66,6 +66,9 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   flags.Int("max-side", 1280, "images are shrunk to at most this many pixels on their long side, as detect does");
   flags.Bool("no-masked-negatives", "do not mine negatives from the positives' images");
   flags.Int("seed", 1, "seed for sample jitter and negative mining (a run repeats exactly)");
+  flags.Int("min-neighbors", 0,
+            "the operating point to record in the XML, measured on held-out photos: detect, serve and\n"
+            "                            map then need more than this many overlapping windows (0: none recorded)");
   flags.Int("threads", 0, "worker threads (0: all cores)");
   if (auto exit_code = flags.ParseForCommand(args)) return *exit_code;
 
@@ -82,6 +85,11 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   StatusOr<CascadeChannel> channel = CascadeChannelFromString(flags.GetString("channel"));
   if (!channel.ok()) {
     std::cerr << "train-detector: --channel: " << channel.status().message() << "\n";
+    return 2;
+  }
+  const long long min_neighbors = flags.GetInt("min-neighbors");
+  if (min_neighbors < 0 || min_neighbors > 50) {
+    std::cerr << "train-detector: --min-neighbors must be 0..50\n";
     return 2;
   }
   CascadeTrainerOptions options;
@@ -244,6 +252,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
     return 1;
   }
   result->cascade.channel = *channel;
+  result->cascade.min_neighbors = static_cast<int>(min_neighbors);
   {
     std::ofstream out(flags.GetString("out"), std::ios::binary);
     out << ToOpenCvXml(result->cascade);

@@ -77,20 +77,32 @@ StatusOr<CascadeChannel> CascadeChannelFromString(const std::string& name) {
 
 namespace {
 
-StatusOr<CascadeChannel> ChannelOf(const cv::FileStorage& storage) {
-  const cv::FileNode node = storage["richmap_channel"];
-  if (node.empty()) return CascadeChannel::kGrey;
-  if (!node.isString()) return Status::Error("<richmap_channel> is not a name");
-  return CascadeChannelFromString(static_cast<std::string>(node));
+StatusOr<CascadeTraits> TraitsOf(const cv::FileStorage& storage) {
+  CascadeTraits traits;
+  const cv::FileNode channel = storage["richmap_channel"];
+  if (!channel.empty()) {
+    if (!channel.isString()) return Status::Error("<richmap_channel> is not a name");
+    StatusOr<CascadeChannel> named = CascadeChannelFromString(static_cast<std::string>(channel));
+    if (!named.ok()) return named.status();
+    traits.channel = *named;
+  }
+  const cv::FileNode neighbours = storage["richmap_min_neighbors"];
+  if (!neighbours.empty()) {
+    if (!neighbours.isInt() || static_cast<int>(neighbours) < 1 || static_cast<int>(neighbours) > 50) {
+      return Status::Error("<richmap_min_neighbors> is not a whole number in 1..50");
+    }
+    traits.min_neighbors = static_cast<int>(neighbours);
+  }
+  return traits;
 }
 
 }  // namespace
 
-StatusOr<CascadeChannel> CascadeChannelOfXml(const std::string& xml_text) {
+StatusOr<CascadeTraits> CascadeTraitsOfXml(const std::string& xml_text) {
   try {
     cv::FileStorage storage(xml_text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     if (!storage.isOpened()) return Status::Error("not readable as OpenCV XML");
-    return ChannelOf(storage);
+    return TraitsOf(storage);
   } catch (const cv::Exception& e) {
     return Status::Error(std::string("cannot read the cascade: ") + e.what());
   }
@@ -142,6 +154,7 @@ std::string ToOpenCvXml(const LbpCascade& cascade) {
   if (cascade.channel != CascadeChannel::kGrey) {
     out << "<richmap_channel>" << ToString(cascade.channel) << "</richmap_channel>\n";
   }
+  if (cascade.min_neighbors > 0) out << "<richmap_min_neighbors>" << cascade.min_neighbors << "</richmap_min_neighbors>\n";
   out << "</opencv_storage>\n";
   return out.str();
 }
@@ -156,9 +169,10 @@ StatusOr<LbpCascade> FromOpenCvXml(const std::string& xml_text) {
     if (root.empty()) return Status::Error("not an OpenCV cascade: no <cascade> node");
     if (static_cast<std::string>(root["featureType"]) != "LBP") return Status::Error("not an LBP cascade (featureType)");
     if (static_cast<std::string>(root["stageType"]) != "BOOST") return Status::Error("not a boosted cascade (stageType)");
-    StatusOr<CascadeChannel> channel = ChannelOf(storage);
-    if (!channel.ok()) return channel.status();
-    cascade.channel = *channel;
+    StatusOr<CascadeTraits> traits = TraitsOf(storage);
+    if (!traits.ok()) return traits.status();
+    cascade.channel = traits->channel;
+    cascade.min_neighbors = traits->min_neighbors;
     cascade.window_width = static_cast<int>(root["width"]);
     cascade.window_height = static_cast<int>(root["height"]);
     if (cascade.window_width < 3 || cascade.window_height < 3 || cascade.window_width > 512 ||

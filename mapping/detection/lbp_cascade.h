@@ -65,6 +65,10 @@ StatusOr<CascadeChannel> CascadeChannelFromString(const std::string& name);
 struct LbpCascade {
   int window_width = 0, window_height = 0;
   CascadeChannel channel = CascadeChannel::kGrey;
+  // The operating point measured for the model on held-out photos: a detection needs more than
+  // this many overlapping windows. 0: none named (the detector's default applies). Recorded in a
+  // top-level <richmap_min_neighbors> after <cascade>, which OpenCV does not read.
+  int min_neighbors = 0;
   std::vector<LbpFeature> features;
   std::vector<LbpStage> stages;
   LbpTrainingRecord training;
@@ -96,7 +100,12 @@ std::string ToOpenCvXml(const LbpCascade& cascade);
 // Our own reader of that XML (for tools that need the stages, e.g. the trainer resuming or
 // tests); a file that is not an LBP stump cascade is an error saying why.
 StatusOr<LbpCascade> FromOpenCvXml(const std::string& xml_text);
-// Only the channel of such a file (grey when it names none, as OpenCV's own files).
-StatusOr<CascadeChannel> CascadeChannelOfXml(const std::string& xml_text);
+// Only what such a file says beside its stages: the channel (grey when it names none, as
+// OpenCV's own files) and the operating point (0 when it names none).
+struct CascadeTraits {
+  CascadeChannel channel = CascadeChannel::kGrey;
+  int min_neighbors = 0;
+};
+StatusOr<CascadeTraits> CascadeTraitsOfXml(const std::string& xml_text);
 
 }  // namespace richmap

@@ -84,10 +84,12 @@ StatusOr<std::unique_ptr<CascadeDetector>> CascadeDetector::FromXml(const std::s
   if (xml_text.find("<cascade") == std::string::npos) {
     return Status::Error("detector: not an OpenCV cascade (XML with a <cascade> node)");
   }
-  StatusOr<CascadeChannel> channel = CascadeChannelOfXml(xml_text);
-  if (!channel.ok()) return Status::Error("detector: " + channel.status().message());
-  std::unique_ptr<CascadeDetector> detector(new CascadeDetector(object_class, options));
-  detector->channel_ = *channel;
+  StatusOr<CascadeTraits> traits = CascadeTraitsOfXml(xml_text);
+  if (!traits.ok()) return Status::Error("detector: " + traits.status().message());
+  CascadeDetectorOptions chosen = options;
+  if (options.min_neighbors_from_model && traits->min_neighbors > 0) chosen.min_neighbors = traits->min_neighbors;
+  std::unique_ptr<CascadeDetector> detector(new CascadeDetector(object_class, chosen));
+  detector->channel_ = traits->channel;
   try {
     cv::FileStorage storage(xml_text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     if (!storage.isOpened() || !detector->impl_->classifier.read(storage.getFirstTopLevelNode()) ||

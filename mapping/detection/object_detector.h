@@ -68,6 +68,9 @@ constexpr double kLiveDetectorScaleFactor = 1.1;
 struct CascadeDetectorOptions {
   double scale_factor = 1.1;
   int min_neighbors = 3;
+  // A model that names its operating point (<richmap_min_neighbors>) is run at it, unless the
+  // caller chose min_neighbors itself (a command-line flag).
+  bool min_neighbors_from_model = true;
   int min_size_pixels = 24;
   // DetectAtBeams: the window's height over the object's, from the least to the most. A training
   // crop frames the labelled box at the window's aspect, so the window is at least as tall as the
@@ -95,6 +98,8 @@ class CascadeDetector : public ObjectDetector {
   cv::Size window() const;
   // What the model looks at, as its XML says (grey unless it names another).
   CascadeChannel channel() const { return channel_; }
+  // The min_neighbors it runs at (the model's, or the caller's).
+  int min_neighbors() const { return options_.min_neighbors; }
 
  private:
   CascadeDetector(ObjectClass object_class, const CascadeDetectorOptions& options);

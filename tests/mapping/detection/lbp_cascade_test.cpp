@@ -189,7 +189,7 @@ TEST_CASE("A redness cascade names its channel in the XML, loads in stock OpenCV
   REQUIRE(detector.ok());
   CHECK((*detector)->channel() == CascadeChannel::kRedness);
   // A grey model says nothing, as OpenCV's own files.
-  CHECK(*CascadeChannelOfXml(ToOpenCvXml(TrainSmall({12, 24}, 2).cascade)) == CascadeChannel::kGrey);
+  CHECK(CascadeTraitsOfXml(ToOpenCvXml(TrainSmall({12, 24}, 2).cascade))->channel == CascadeChannel::kGrey);
   std::string foreign = xml;
   foreign.replace(foreign.find(">redness<"), 9, ">infrared<");
   CHECK_THAT(FromOpenCvXml(foreign).status().message(), Catch::Contains("infrared"));
@@ -210,6 +210,33 @@ TEST_CASE("A redness cascade names its channel in the XML, loads in stock OpenCV
   }
   cv::Mat grey(4, 4, CV_8UC1, cv::Scalar(200));
   CHECK(cv::countNonZero(PrepareForDetection(grey, 0, CascadeChannel::kRedness).pixels) == 0);
+}
+
+TEST_CASE("A cascade can carry its operating point: the detector runs at it unless the caller chose one",
+          "[mapping][detection]") {
+  TrainingResult result = TrainSmall({12, 24}, 2);
+  result.cascade.min_neighbors = 6;
+  const std::string xml = ToOpenCvXml(result.cascade);
+  CHECK(FromOpenCvXml(xml)->min_neighbors == 6);
+  CHECK(CascadeTraitsOfXml(xml)->min_neighbors == 6);
+  {
+    cv::CascadeClassifier opencv;  // stock OpenCV still reads it
+    cv::FileStorage storage(xml, cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    REQUIRE(opencv.read(storage.getFirstTopLevelNode()));
+  }
+  CascadeDetectorOptions defaults;
+  CHECK((*CascadeDetector::FromXml(xml, ObjectClass::kGasCylinder, defaults))->min_neighbors() == 6);
+  CascadeDetectorOptions chosen;
+  chosen.min_neighbors = 2;
+  chosen.min_neighbors_from_model = false;
+  CHECK((*CascadeDetector::FromXml(xml, ObjectClass::kGasCylinder, chosen))->min_neighbors() == 2);
+  // None named: the caller's default.
+  CHECK((*CascadeDetector::FromXml(ToOpenCvXml(TrainSmall({12, 24}, 2).cascade), ObjectClass::kGasCylinder, defaults))
+            ->min_neighbors() == defaults.min_neighbors);
+  std::string bad = xml;
+  bad.replace(bad.find(">6<"), 3, ">-1<");
+  CHECK_THAT(CascadeDetector::FromXml(bad, ObjectClass::kGasCylinder, defaults).status().message(),
+             Catch::Contains("richmap_min_neighbors"));
 }
 
 TEST_CASE("Training stops with a reason when the positives are too few or the window does not fit",
