@@ -75,9 +75,7 @@ StatusOr<CascadeChannel> CascadeChannelFromString(const std::string& name) {
   return Status::Error("unknown channel '" + name + "' (grey or redness)");
 }
 
-namespace {
-
-StatusOr<CascadeTraits> TraitsOf(const cv::FileStorage& storage) {
+StatusOr<CascadeTraits> CascadeTraitsOf(const cv::FileStorage& storage) {
   CascadeTraits traits;
   const cv::FileNode channel = storage["richmap_channel"];
   if (!channel.empty()) {
@@ -96,13 +94,11 @@ StatusOr<CascadeTraits> TraitsOf(const cv::FileStorage& storage) {
   return traits;
 }
 
-}  // namespace
-
 StatusOr<CascadeTraits> CascadeTraitsOfXml(const std::string& xml_text) {
   try {
     cv::FileStorage storage(xml_text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
     if (!storage.isOpened()) return Status::Error("not readable as OpenCV XML");
-    return TraitsOf(storage);
+    return CascadeTraitsOf(storage);
   } catch (const cv::Exception& e) {
     return Status::Error(std::string("cannot read the cascade: ") + e.what());
   }
@@ -169,7 +165,7 @@ StatusOr<LbpCascade> FromOpenCvXml(const std::string& xml_text) {
     if (root.empty()) return Status::Error("not an OpenCV cascade: no <cascade> node");
     if (static_cast<std::string>(root["featureType"]) != "LBP") return Status::Error("not an LBP cascade (featureType)");
     if (static_cast<std::string>(root["stageType"]) != "BOOST") return Status::Error("not a boosted cascade (stageType)");
-    StatusOr<CascadeTraits> traits = TraitsOf(storage);
+    StatusOr<CascadeTraits> traits = CascadeTraitsOf(storage);
     if (!traits.ok()) return traits.status();
     cascade.channel = traits->channel;
     cascade.min_neighbors = traits->min_neighbors;

@@ -107,5 +107,7 @@ struct CascadeTraits {
   int min_neighbors = 0;
 };
 StatusOr<CascadeTraits> CascadeTraitsOfXml(const std::string& xml_text);
+// The same, from a file already open (a loader that reads the stages too parses the text once).
+StatusOr<CascadeTraits> CascadeTraitsOf(const cv::FileStorage& storage);
 
 }  // namespace richmap

@@ -84,22 +84,23 @@ StatusOr<std::unique_ptr<CascadeDetector>> CascadeDetector::FromXml(const std::s
   if (xml_text.find("<cascade") == std::string::npos) {
     return Status::Error("detector: not an OpenCV cascade (XML with a <cascade> node)");
   }
-  StatusOr<CascadeTraits> traits = CascadeTraitsOfXml(xml_text);
-  if (!traits.ok()) return Status::Error("detector: " + traits.status().message());
-  CascadeDetectorOptions chosen = options;
-  if (options.min_neighbors_from_model && traits->min_neighbors > 0) chosen.min_neighbors = traits->min_neighbors;
-  std::unique_ptr<CascadeDetector> detector(new CascadeDetector(object_class, chosen));
-  detector->channel_ = traits->channel;
   try {
+    // Parsed once: our traits and OpenCV's stages from the same storage.
     cv::FileStorage storage(xml_text, cv::FileStorage::READ | cv::FileStorage::MEMORY);
-    if (!storage.isOpened() || !detector->impl_->classifier.read(storage.getFirstTopLevelNode()) ||
-        detector->impl_->classifier.empty()) {
+    if (!storage.isOpened()) return Status::Error("detector: not an OpenCV cascade (XML with a <cascade> node)");
+    StatusOr<CascadeTraits> traits = CascadeTraitsOf(storage);
+    if (!traits.ok()) return Status::Error("detector: " + traits.status().message());
+    CascadeDetectorOptions chosen = options;
+    if (options.min_neighbors_from_model && traits->min_neighbors > 0) chosen.min_neighbors = traits->min_neighbors;
+    std::unique_ptr<CascadeDetector> detector(new CascadeDetector(object_class, chosen));
+    detector->channel_ = traits->channel;
+    if (!detector->impl_->classifier.read(storage.getFirstTopLevelNode()) || detector->impl_->classifier.empty()) {
       return Status::Error("detector: not an OpenCV cascade (XML with a <cascade> node)");
     }
+    return detector;
   } catch (const cv::Exception& e) {
     return Status::Error(std::string("detector: cannot read the cascade: ") + e.what());
   }
-  return detector;
 }
 
 StatusOr<std::vector<Detection>> CascadeDetector::Detect(const cv::Mat& bgr) {
