@@ -69,7 +69,8 @@ int main(int argc, char** argv) {
       StatusOr<cv::Mat> bgr = DecodeCameraFrame(*frame);
       if (!bgr.ok()) continue;
       const std::vector<ProjectedBeam> beams = projector.Project(*scan);
-      Frame f{*bgr, LaserBandRows(beams, bgr->rows, band_margin), projector.HintsForDetector(beams), {}};
+      const LaserHints hints = projector.HintsForDetector(beams);
+      Frame f{*bgr, BeamBandRows(hints, bgr->rows, band_margin), hints, {}};
       for (const Detection& truth : simulator.last_camera_detections()) {
         int inside = 0;
         for (const BeamHint& b : f.hints.beams) inside += truth.box_pixels.contains(cv::Point2d(b.pixel.x, b.pixel.y));

@@ -35,23 +35,17 @@ HeightRangeMeters PlausibleHeight(ObjectClass object_class) {
   return {0.1, 3.0};
 }
 
-namespace {
-
-// The rows the beams land in, widened by 0.3 of the height above and below: objects stand on the
-// floor and rise above the laser's plane (as fusion's LaserBandRows).
-std::pair<int, int> BeamBandRows(const LaserHints& hints, int image_height) {
+std::pair<int, int> BeamBandRows(const LaserHints& hints, int image_height, double margin_fraction) {
   float top = 1e9f, bottom = -1e9f;
   for (const BeamHint& b : hints.beams) {
     top = std::min(top, b.pixel.y);
     bottom = std::max(bottom, b.pixel.y);
   }
   if (top > bottom) return {0, image_height};
-  const float margin = 0.3f * static_cast<float>(image_height);
+  const float margin = static_cast<float>(margin_fraction) * static_cast<float>(image_height);
   return {std::clamp(static_cast<int>(std::floor(top - margin)), 0, image_height),
           std::clamp(static_cast<int>(std::ceil(bottom + margin)), 0, image_height)};
 }
-
-}  // namespace
 
 StatusOr<std::vector<Detection>> ObjectDetector::DetectAtBeams(const cv::Mat& bgr, const LaserHints& hints) {
   if (hints.beams.empty()) return Detect(bgr);

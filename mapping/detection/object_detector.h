@@ -122,6 +122,13 @@ class MultiDetector : public ObjectDetector {
   std::vector<std::shared_ptr<ObjectDetector>> detectors_;
 };
 
+// The rows of an image where the beams land, widened by margin_fraction of the image's height
+// above and below (objects stand on the floor and rise above the laser's plane; fusion only uses
+// boxes a beam hits, so a detector need search no further). The whole image with no beam.
+constexpr double kDetectionBandMarginFraction = 0.3;
+std::pair<int, int> BeamBandRows(const LaserHints& hints, int image_height,
+                                 double margin_fraction = kDetectionBandMarginFraction);
+
 // Runs a detector on the rows [top_row, bottom_row) only — the band where the laser's beams
 // land, since fusion uses only boxes a beam hits — and returns boxes in the whole image's pixels.
 StatusOr<std::vector<Detection>> DetectInBand(ObjectDetector& detector, const cv::Mat& bgr, int top_row, int bottom_row);

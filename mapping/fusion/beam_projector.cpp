@@ -93,17 +93,4 @@ LaserHints BeamProjector::HintsForDetector(const std::vector<ProjectedBeam>& bea
   return hints;
 }
 
-std::pair<int, int> LaserBandRows(const std::vector<ProjectedBeam>& beams, int image_height, double margin_fraction) {
-  double top = 1e9, bottom = -1e9;
-  for (const ProjectedBeam& beam : beams) {
-    if (!beam.visible) continue;
-    top = std::min(top, beam.pixel.y());
-    bottom = std::max(bottom, beam.pixel.y());
-  }
-  if (top > bottom) return {0, image_height};
-  const double margin = margin_fraction * image_height;
-  return {static_cast<int>(std::floor(std::max(0.0, top - margin))),
-          static_cast<int>(std::ceil(std::min<double>(image_height, bottom + margin)))};
-}
-
 }  // namespace richmap

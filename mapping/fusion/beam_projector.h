@@ -69,12 +69,4 @@ class BeamProjector {
 // single hot or cold outlier, where bilinear interpolation would blend the two surfaces.
 std::optional<float> SampleTemperatureCelsius(const ThermalFrame& frame, const Eigen::Vector2d& pixel);
 
-// The rows of an image where a scan's visible beams land, widened by margin_fraction of the
-// image's height above and below (objects stand on the floor and rise above the laser's plane;
-// fusion only uses boxes a beam hits, so a detector need search no further). The whole image
-// when no beam is in view.
-constexpr double kDetectionBandMarginFraction = 0.3;
-std::pair<int, int> LaserBandRows(const std::vector<ProjectedBeam>& beams, int image_height,
-                                  double margin_fraction = kDetectionBandMarginFraction);
-
 }  // namespace richmap

@@ -165,11 +165,10 @@ TEST_CASE("Searching around the beams finds the objects the beams hit, as the wh
   const RigCalibration rig = sim::TrueCalibration(options);
   const BeamProjector projector(CameraModel(rig.visible->intrinsics), rig.visible->camera_from_laser, {});
   auto overlaps = [](const cv::Rect2d& a, const cv::Rect2d& b) { return (a & b).area() >= 0.5 * (a | b).area(); };
-  auto hits = [](const std::vector<Detection>& found, const Detection& truth) {
-    for (const Detection& d : found) {
-      if (d.object_class == truth.object_class && (d.box_pixels & truth.box_pixels).area() >= 0.5 * (d.box_pixels | truth.box_pixels).area()) return true;
-    }
-    return false;
+  auto hits = [&](const std::vector<Detection>& found, const Detection& truth) {
+    return std::any_of(found.begin(), found.end(), [&](const Detection& d) {
+      return d.object_class == truth.object_class && overlaps(d.box_pixels, truth.box_pixels);
+    });
   };
   int frames = 0, whole_frame_found = 0, at_beams_found = 0, too_far_found = 0;
   std::optional<LaserScan> scan;
