@@ -18,6 +18,7 @@
 #include "drivers/replay/carmen_reader.h"
 #include "mapping/sensor/input_gate.h"
 #include "mapping/slam/graph_slam.h"
+#include "mapping/slam/odometry_interpolation.h"
 #include "mapping/slam/rbpf_slam.h"
 #include "runtime/thread_pool.h"
 #include "server/export/map_image.h"
@@ -232,23 +233,30 @@ int MapLog(Slam& slam, const Flags& flags, const SlamOptions& options, const car
 
   const std::vector<Rigid2> nodes = slam.BestTrajectory();
   const OccupancyGrid final_map = FinalMap(slam);
-  // A pose between two processed scans: odometry since the first, with the part of the
-  // odometry's error that the second scan's match revealed taken out in proportion to the
-  // distance travelled (offline, the next node is known). Without it the 3-5 % scale error
-  // of odometry shows in every pose between scans.
-  auto resolve = [&](const PendingPose& p) {
-    const std::size_t k = static_cast<std::size_t>(p.node_index);
-    if (k + 1 >= nodes.size() || k + 1 >= odometry_at_node.size()) return nodes[k] * p.node_from_robot;
-    const Rigid2 odometry_step = odometry_at_node[k].inverse() * odometry_at_node[k + 1];
-    const Rigid2 map_step = nodes[k].inverse() * nodes[k + 1];
-    const Rigid2 correction = map_step * odometry_step.inverse();
-    const double step = odometry_step.translation().norm(), turn = std::abs(odometry_step.theta_radians);
-    double u = step > 1e-3 ? p.node_from_robot.translation().norm() / step
-                           : (turn > 1e-4 ? std::abs(p.node_from_robot.theta_radians) / turn : 0.0);
-    u = std::clamp(u, 0.0, 1.0);
-    const Rigid2 partial{u * correction.x_meters, u * correction.y_meters, u * correction.theta_radians};
-    return nodes[k] * partial * p.node_from_robot;
-  };
+  // A pose between two processed scans: offline the next node is known, so the odometry since
+  // the first is bent to end on it, each increment trusted as the motion model says
+  // (PosesBetweenReadings). Without it the 3-5 % scale error of odometry shows in every pose
+  // between scans.
+  std::vector<Rigid2> resolved(pending.size());
+  for (std::size_t begin = 0; begin < pending.size();) {
+    std::size_t end = begin;
+    while (end < pending.size() && pending[end].node_index == pending[begin].node_index) ++end;
+    const int node = pending[begin].node_index;
+    const std::size_t k = static_cast<std::size_t>(node);
+    if (node >= 0 && k < nodes.size()) {
+      if (k + 1 < nodes.size() && k + 1 < odometry_at_node.size()) {
+        std::vector<Rigid2> between;
+        for (std::size_t i = begin; i < end; ++i) between.push_back(pending[i].node_from_robot);
+        const std::vector<Rigid2> poses = PosesBetweenReadings(
+            nodes[k], nodes[k + 1], between, odometry_at_node[k].inverse() * odometry_at_node[k + 1], options.motion);
+        std::copy(poses.begin(), poses.end(), resolved.begin() + static_cast<std::ptrdiff_t>(begin));
+      } else {
+        for (std::size_t i = begin; i < end; ++i) resolved[i] = nodes[k] * pending[i].node_from_robot;
+      }
+    }
+    begin = end;
+  }
+  auto resolve = [&](const PendingPose& p) { return resolved[static_cast<std::size_t>(&p - pending.data())]; };
   if (!flags.GetString("out-trajectory").empty()) {
     std::ofstream out(flags.GetString("out-trajectory"));
     if (!out) {

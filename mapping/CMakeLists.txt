@@ -34,6 +34,7 @@ add_library(richmap_mapping STATIC
   slam/correlative_matcher.cpp
   slam/rbpf_slam.cpp
   slam/pose_graph.cpp
+  slam/odometry_interpolation.cpp
   slam/graph_slam.cpp
 )
 target_link_libraries(richmap_mapping PUBLIC
