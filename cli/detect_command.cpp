@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -161,15 +162,18 @@ int RunDetect(const std::vector<std::string>& args) {
     images_folder = (fs::path(images_folder) / "images").string();
   }
   const int label_class = static_cast<int>(flags.GetInt("label-class"));
+  const std::optional<CascadeChannel> second_channel =
+      (*detector)->second_look() ? std::optional((*detector)->second_channel()) : std::nullopt;
   StatusOr<std::vector<LabelledImage>> positives =
-      labels_folder.empty() ? LoadImageFolder(images_folder, static_cast<int>(max_side), (*detector)->channel())
+      labels_folder.empty() ? LoadImageFolder(images_folder, static_cast<int>(max_side), (*detector)->channel(), second_channel)
                             : LoadLabelledImages(images_folder, labels_folder, label_class,
                                                  static_cast<int>(flags.GetInt("label-classes")), static_cast<int>(max_side),
-                                                 (*detector)->channel());
+                                                 (*detector)->channel(), second_channel);
   if (!positives.ok()) return fail(positives.status().message());
   std::vector<LabelledImage> negatives;
   for (const std::string& folder : flags.GetStrings("negatives")) {
-    StatusOr<std::vector<LabelledImage>> images = LoadImageFolder(folder, static_cast<int>(max_side), (*detector)->channel());
+    StatusOr<std::vector<LabelledImage>> images =
+        LoadImageFolder(folder, static_cast<int>(max_side), (*detector)->channel(), second_channel);
     if (!images.ok()) return fail(images.status().message());
     for (auto& image : *images) negatives.push_back(std::move(image));
   }
@@ -178,7 +182,7 @@ int RunDetect(const std::vector<std::string>& args) {
   double total_milliseconds = 0.0, total_megapixels = 0.0;
   auto run_on = [&](const LabelledImage& image, bool positive) -> Status {
     const auto started = std::chrono::steady_clock::now();
-    StatusOr<std::vector<cv::Rect>> candidates = (*detector)->Candidates(image.prepared.pixels);
+    StatusOr<std::vector<cv::Rect>> candidates = (*detector)->Candidates(image.prepared.pixels, image.second.pixels);
     if (!candidates.ok()) return Status::Error(image.path + ": " + candidates.status().message());
     ImageRun run;
     run.image = &image;

@@ -33,7 +33,8 @@ StatusOr<std::vector<std::string>> ListImages(const std::string& folder) {
 
 namespace {
 
-StatusOr<LabelledImage> ReadImage(const std::string& path, int max_side_pixels, CascadeChannel channel) {
+StatusOr<LabelledImage> ReadImage(const std::string& path, int max_side_pixels, CascadeChannel channel,
+    std::optional<CascadeChannel> second_channel) {
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_COLOR);
@@ -45,24 +46,27 @@ StatusOr<LabelledImage> ReadImage(const std::string& path, int max_side_pixels, 
   labelled.path = path;
   labelled.original_size = image.size();
   labelled.prepared = PrepareForDetection(image, max_side_pixels, channel);
+  if (second_channel) labelled.second = PrepareForDetection(image, max_side_pixels, *second_channel);
   return labelled;
 }
 
 }  // namespace
 
 StatusOr<std::vector<LabelledImage>> LoadLabelledFolder(const std::string& folder, int label_class,
-                                                        int class_count, int max_side_pixels, CascadeChannel channel) {
+                                                        int class_count, int max_side_pixels, CascadeChannel channel,
+    std::optional<CascadeChannel> second_channel) {
   std::error_code error;
   if (!fs::is_directory(fs::path(folder) / "labels", error) || !fs::is_directory(fs::path(folder) / "images", error)) {
     return Status::Error(folder + ": a positives folder needs images/ and labels/ (YOLO txt)");
   }
   return LoadLabelledImages((fs::path(folder) / "images").string(), (fs::path(folder) / "labels").string(), label_class,
-                            class_count, max_side_pixels, channel);
+                            class_count, max_side_pixels, channel, second_channel);
 }
 
 StatusOr<std::vector<LabelledImage>> LoadLabelledImages(const std::string& images_folder_name,
                                                         const std::string& labels_folder_name, int label_class,
-                                                        int class_count, int max_side_pixels, CascadeChannel channel) {
+                                                        int class_count, int max_side_pixels, CascadeChannel channel,
+    std::optional<CascadeChannel> second_channel) {
   const fs::path labels_folder(labels_folder_name);
   std::error_code error;
   if (!fs::is_directory(labels_folder, error)) return Status::Error(labels_folder_name + ": not a folder");
@@ -70,7 +74,7 @@ StatusOr<std::vector<LabelledImage>> LoadLabelledImages(const std::string& image
   if (!paths.ok()) return paths.status();
   std::vector<LabelledImage> images;
   for (const std::string& path : *paths) {
-    StatusOr<LabelledImage> image = ReadImage(path, max_side_pixels, channel);
+    StatusOr<LabelledImage> image = ReadImage(path, max_side_pixels, channel, second_channel);
     if (!image.ok()) return image.status();
     const fs::path label_path = labels_folder / (fs::path(path).stem().string() + ".txt");
     if (fs::exists(label_path, error)) {
@@ -95,12 +99,13 @@ StatusOr<std::vector<LabelledImage>> LoadLabelledImages(const std::string& image
   return images;
 }
 
-StatusOr<std::vector<LabelledImage>> LoadImageFolder(const std::string& folder, int max_side_pixels, CascadeChannel channel) {
+StatusOr<std::vector<LabelledImage>> LoadImageFolder(const std::string& folder, int max_side_pixels, CascadeChannel channel,
+    std::optional<CascadeChannel> second_channel) {
   StatusOr<std::vector<std::string>> paths = ListImages(folder);
   if (!paths.ok()) return paths.status();
   std::vector<LabelledImage> images;
   for (const std::string& path : *paths) {
-    StatusOr<LabelledImage> image = ReadImage(path, max_side_pixels, channel);
+    StatusOr<LabelledImage> image = ReadImage(path, max_side_pixels, channel, second_channel);
     if (!image.ok()) return image.status();
     images.push_back(std::move(*image));
   }

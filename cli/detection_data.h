@@ -4,6 +4,7 @@
 // negatives folder holds images only. Images are read with OpenCV and prepared as detection
 // sees them; every error names the file.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@ struct LabelledImage {
   std::string path;
   cv::Size original_size;
   PreparedImage prepared;
+  PreparedImage second;  // in a second channel, when asked for (a model with a second look)
   std::vector<cv::Rect2d> boxes;        // the object's, pixels of prepared.pixels
   std::vector<cv::Rect2d> other_boxes;  // the set's other classes
 };
@@ -29,12 +31,15 @@ StatusOr<std::vector<std::string>> ListImages(const std::string& folder);
 // classes (0..class_count-1) are left in the background; a class outside that range is an error
 // naming its file and box.
 StatusOr<std::vector<LabelledImage>> LoadLabelledFolder(const std::string& folder, int label_class,
-                                                        int class_count, int max_side_pixels, CascadeChannel channel);
+                                                        int class_count, int max_side_pixels, CascadeChannel channel,
+    std::optional<CascadeChannel> second_channel = std::nullopt);
 // The same with the two folders named apart (`detect --images DIR --labels DIR`).
 StatusOr<std::vector<LabelledImage>> LoadLabelledImages(const std::string& images_folder,
                                                         const std::string& labels_folder, int label_class,
-                                                        int class_count, int max_side_pixels, CascadeChannel channel);
+                                                        int class_count, int max_side_pixels, CascadeChannel channel,
+    std::optional<CascadeChannel> second_channel = std::nullopt);
 // A negatives folder (boxes empty).
-StatusOr<std::vector<LabelledImage>> LoadImageFolder(const std::string& folder, int max_side_pixels, CascadeChannel channel);
+StatusOr<std::vector<LabelledImage>> LoadImageFolder(const std::string& folder, int max_side_pixels, CascadeChannel channel,
+    std::optional<CascadeChannel> second_channel = std::nullopt);
 
 }  // namespace richmap::cli

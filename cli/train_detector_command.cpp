@@ -4,14 +4,18 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <random>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "cli/detection_data.h"
+#include "cli/file_text.h"
 #include "cli/flags.h"
 #include "mapping/detection/cascade_trainer.h"
 #include "mapping/detection/object_detector.h"
@@ -69,6 +73,10 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   flags.Int("min-neighbors", 0,
             "the operating point to record in the XML, measured on held-out photos: detect, serve and\n"
             "                            map then need more than this many overlapping windows (0: none recorded)");
+  flags.String("second-look-of", "",
+               "train a second look for this model (its XML) instead of a new model: a cascade on --channel\n"
+               "                            trained on the windows the model accepts where there is no object, written\n"
+               "                            into --out together with the model (OpenCV runs the model alone)");
   flags.Int("threads", 0, "worker threads (0: all cores)");
   if (auto exit_code = flags.ParseForCommand(args)) return *exit_code;
 
@@ -87,6 +95,27 @@ int RunTrainDetector(const std::vector<std::string>& args) {
     std::cerr << "train-detector: --channel: " << channel.status().message() << "\n";
     return 2;
   }
+  // A second look: the first model gates what is trained on, and the images are read in both channels.
+  std::optional<LbpCascade> gate;
+  if (!flags.GetString("second-look-of").empty()) {
+    StatusOr<std::string> xml = ReadTextFile(flags.GetString("second-look-of"));
+    if (!xml.ok()) {
+      std::cerr << "train-detector: --second-look-of: " << xml.status().message() << "\n";
+      return 2;
+    }
+    StatusOr<LbpCascade> first = FromOpenCvXml(*xml);
+    if (!first.ok()) {
+      std::cerr << "train-detector: " << flags.GetString("second-look-of") << ": " << first.status().message() << "\n";
+      return 2;
+    }
+    if (first->second_look) {
+      std::cerr << "train-detector: " << flags.GetString("second-look-of") << " already has a second look\n";
+      return 2;
+    }
+    gate = std::move(*first);
+    if (!flags.WasGiven("window")) window = cv::Size(gate->window_width, gate->window_height);
+  }
+  const std::optional<CascadeChannel> gate_channel = gate ? std::optional(gate->channel) : std::nullopt;
   const long long min_neighbors = flags.GetInt("min-neighbors");
   if (min_neighbors < 0 || min_neighbors > 50) {
     std::cerr << "train-detector: --min-neighbors must be 0..50\n";
@@ -135,7 +164,8 @@ int RunTrainDetector(const std::vector<std::string>& args) {
     }
     StatusOr<std::vector<LabelledImage>> images =
         LoadLabelledFolder(folder, static_cast<int>(flags.GetInt("label-class")),
-                           static_cast<int>(flags.GetInt("label-classes")), static_cast<int>(max_side), *channel);
+                           static_cast<int>(flags.GetInt("label-classes")), static_cast<int>(max_side), *channel,
+                           gate_channel);
     if (!images.ok()) {
       std::cerr << "train-detector: " << images.status().message() << "\n";
       return 1;
@@ -146,7 +176,8 @@ int RunTrainDetector(const std::vector<std::string>& args) {
     }
   }
   for (const std::string& folder : flags.GetStrings("negatives")) {
-    StatusOr<std::vector<LabelledImage>> images = LoadImageFolder(folder, static_cast<int>(max_side), *channel);
+    StatusOr<std::vector<LabelledImage>> images =
+        LoadImageFolder(folder, static_cast<int>(max_side), *channel, gate_channel);
     if (!images.ok()) {
       std::cerr << "train-detector: " << images.status().message() << "\n";
       return 1;
@@ -157,6 +188,28 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   AugmentationOptions augmentation;
   augmentation.jittered_copies = static_cast<int>(copies);
   augmentation.max_rotation_degrees = max_rotation_degrees;
+  // The samples of a box; with a gate, only those whose twin in the gate's channel (the same
+  // jitter, from a copy of the generator) the gate accepts: what the second look will be shown.
+  int gated_out = 0;
+  auto samples_of = [&](const LabelledImage& image, const cv::Rect2d& box, const AugmentationOptions& jitter,
+                        std::mt19937_64& rng) {
+    if (!gate) return MakePositiveSamples(image.prepared.pixels, box, *window, jitter, rng);
+    std::mt19937_64 twin = rng;
+    std::vector<cv::Mat> samples = MakePositiveSamples(image.prepared.pixels, box, *window, jitter, rng);
+    const std::vector<cv::Mat> gate_samples =
+        MakePositiveSamples(image.second.pixels, box, cv::Size(gate->window_width, gate->window_height), jitter, twin);
+    std::vector<cv::Mat> kept;
+    for (std::size_t k = 0; k < samples.size() && k < gate_samples.size(); ++k) {
+      cv::Mat integral;
+      cv::integral(gate_samples[k], integral, CV_32S);
+      if (EvaluateWindow(*gate, integral, 0, 0).accepted(*gate)) {
+        kept.push_back(std::move(samples[k]));
+      } else {
+        ++gated_out;
+      }
+    }
+    return kept;
+  };
   std::vector<cv::Mat> positives;
   int boxes = 0, small_boxes = 0, flat_samples = 0;
   constexpr double kMinSampleContrast = 6.0;  // grey levels of standard deviation
@@ -170,7 +223,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
         ++small_boxes;  // too small to show what the window must learn
         continue;
       }
-      for (cv::Mat& sample : MakePositiveSamples(positive_images[i].prepared.pixels, box, *window, augmentation, rng)) {
+      for (cv::Mat& sample : samples_of(positive_images[i], box, augmentation, rng)) {
         // A window without contrast gives every LBP code 255, as a bare wall does: no stage could
         // keep it without keeping every wall.
         cv::Scalar mean, deviation;
@@ -187,7 +240,8 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   std::vector<cv::Mat> hard_negatives;
   std::vector<LabelledImage> hard_images;
   for (const std::string& folder : flags.GetStrings("hard-negatives")) {
-    StatusOr<std::vector<LabelledImage>> images = LoadLabelledFolder(folder, 0, 1 << 20, static_cast<int>(max_side), *channel);
+    StatusOr<std::vector<LabelledImage>> images =
+        LoadLabelledFolder(folder, 0, 1 << 20, static_cast<int>(max_side), *channel, gate_channel);
     if (!images.ok()) {
       std::cerr << "train-detector: " << images.status().message() << "\n";
       return 1;
@@ -203,7 +257,7 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   auto add_hard = [&](const LabelledImage& image, std::mt19937_64& rng) {
     for (const cv::Rect2d& box : image.other_boxes) {
       if (box.width < min_box_side || box.height < min_box_side) continue;
-      for (cv::Mat& sample : MakePositiveSamples(image.prepared.pixels, box, *window, hard_augmentation, rng)) {
+      for (cv::Mat& sample : samples_of(image, box, hard_augmentation, rng)) {
         hard_negatives.push_back(std::move(sample));
       }
     }
@@ -216,11 +270,13 @@ int RunTrainDetector(const std::vector<std::string>& args) {
     return 1;
   }
   std::vector<BackgroundImage> backgrounds;
-  for (const LabelledImage& image : negative_images) backgrounds.push_back({image.path, image.prepared.pixels, {}});
-  for (const LabelledImage& image : hard_images) backgrounds.push_back({image.path, image.prepared.pixels, {}});
+  for (const LabelledImage& image : negative_images) {
+    backgrounds.push_back({image.path, image.prepared.pixels, {}, image.second.pixels});
+  }
+  for (const LabelledImage& image : hard_images) backgrounds.push_back({image.path, image.prepared.pixels, {}, image.second.pixels});
   if (!flags.GetBool("no-masked-negatives")) {
     for (const LabelledImage& image : positive_images) {
-      BackgroundImage background{image.path, image.prepared.pixels, {}};
+      BackgroundImage background{image.path, image.prepared.pixels, {}, image.second.pixels};
       for (const cv::Rect2d& box : image.boxes) {
         // Masked generously: a window over part of the object is not a background either.
         background.object_boxes.push_back(cv::Rect(BoxAtWindowAspect(box, *window)));
@@ -236,7 +292,9 @@ int RunTrainDetector(const std::vector<std::string>& args) {
             << " smaller than " << min_box_side << " px left out) -> " << positives.size() << " positive samples ("
             << flat_samples << " without contrast left out); "
             << backgrounds.size() << " background images, " << hard_negatives.size()
-            << " hard negatives from other objects' boxes\n";
+            << " hard negatives from other objects' boxes";
+  if (gate) std::cerr << "; " << gated_out << " samples the first look rejects left out";
+  std::cerr << "\n";
 
   ThreadPool pool(static_cast<int>(threads));
   const ParallelFor parallel_for = [&pool](int count, const std::function<void(int)>& body) { pool.For(count, body); };
@@ -246,16 +304,24 @@ int RunTrainDetector(const std::vector<std::string>& args) {
                  "(background windows accepted before it: %.3g), %.1f s\n",
                  r.stage, r.hit_rate, r.false_alarm, r.weak_count, r.positives, r.negatives, r.acceptance_before,
                  r.seconds);
-  });
+  }, gate ? &*gate : nullptr);
   if (!result.ok()) {
     std::cerr << "train-detector: " << result.status().message() << "\n";
     return 1;
   }
   result->cascade.channel = *channel;
-  result->cascade.min_neighbors = static_cast<int>(min_neighbors);
+  LbpCascade written;
+  if (gate) {
+    written = *gate;
+    written.second_look = std::make_shared<LbpCascade>(result->cascade);
+    if (min_neighbors > 0) written.min_neighbors = static_cast<int>(min_neighbors);
+  } else {
+    written = result->cascade;
+    written.min_neighbors = static_cast<int>(min_neighbors);
+  }
   {
     std::ofstream out(flags.GetString("out"), std::ios::binary);
-    out << ToOpenCvXml(result->cascade);
+    out << ToOpenCvXml(written);
     if (!out) {
       std::cerr << "train-detector: " << flags.GetString("out") << ": cannot write\n";
       return 1;

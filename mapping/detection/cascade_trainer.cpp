@@ -28,27 +28,31 @@ Status CascadeTrainerOptions::Validate() const {
 namespace {
 
 struct PyramidLevel {
-  cv::Mat grey, integral;
+  cv::Mat grey, integral;  // of the gate's channel when there is a gate
+  const cv::Mat* full = nullptr;  // with a gate: the image the samples come from, at full size
   double image_per_level = 1.0;        // image pixels per level pixel
   std::vector<cv::Rect> object_boxes;  // in level pixels
   long long windows = 0;               // top-left positions a window fits at
 };
 
 std::vector<PyramidLevel> BuildPyramids(const std::vector<BackgroundImage>& backgrounds, int window_width,
-                                        int window_height, double pyramid_scale, const ParallelFor& parallel_for) {
+                                        int window_height, double pyramid_scale, bool gated,
+                                        const ParallelFor& parallel_for) {
   std::vector<std::vector<PyramidLevel>> per_image(backgrounds.size());
   parallel_for(static_cast<int>(backgrounds.size()), [&](int i) {
     const BackgroundImage& background = backgrounds[i];
+    const cv::Mat& walked = gated ? background.gate_pixels : background.grey;
     for (double factor = 1.0;; factor *= pyramid_scale) {
-      const cv::Size size(static_cast<int>(std::lround(background.grey.cols / factor)),
-                          static_cast<int>(std::lround(background.grey.rows / factor)));
+      const cv::Size size(static_cast<int>(std::lround(walked.cols / factor)),
+                          static_cast<int>(std::lround(walked.rows / factor)));
       if (size.width < window_width || size.height < window_height) break;
       PyramidLevel level;
       if (factor == 1.0) {
-        level.grey = background.grey;
+        level.grey = walked;
       } else {
-        cv::resize(background.grey, level.grey, size, 0, 0, cv::INTER_LINEAR);
+        cv::resize(walked, level.grey, size, 0, 0, cv::INTER_LINEAR);
       }
+      if (gated) level.full = &background.grey;
       cv::integral(level.grey, level.integral, CV_32S);
       level.image_per_level = factor;
       for (const cv::Rect& box : background.object_boxes) {
@@ -84,14 +88,17 @@ struct MiningOutcome {
 
 // Uniform over every window position of every level; deterministic for a seed whatever the
 // number of threads (each chunk has its own generator and results are joined in chunk order).
-MiningOutcome MineNegatives(const LbpCascade& cascade, const std::vector<PyramidLevel>& levels, int count,
-                            long long max_tried, std::uint64_t seed, const ParallelFor& parallel_for) {
+// With a gate, windows (of the gate's size) are walked on the gate's channel, and a window the
+// gate accepts is resampled from the full image for `cascade`.
+MiningOutcome MineNegatives(const LbpCascade& cascade, const LbpCascade* gate, const std::vector<PyramidLevel>& levels,
+                            int count, long long max_tried, std::uint64_t seed, const ParallelFor& parallel_for) {
   MiningOutcome outcome;
   std::vector<long long> cumulative(levels.size());
   long long total = 0;
   for (std::size_t i = 0; i < levels.size(); ++i) cumulative[i] = (total += levels[i].windows);
   if (total == 0 || count == 0) return outcome;
-  const int w = cascade.window_width, h = cascade.window_height;
+  const LbpCascade& walker = gate != nullptr ? *gate : cascade;
+  const int w = walker.window_width, h = walker.window_height;
   constexpr int kChunks = 16;
   constexpr long long kTriesPerChunk = 1 << 16;
   for (std::uint64_t round = 0; static_cast<int>(outcome.windows.size()) < count && outcome.tried < max_tried; ++round) {
@@ -117,10 +124,21 @@ MiningOutcome MineNegatives(const LbpCascade& cascade, const std::vector<Pyramid
              x += kStep, ++k) {
           ++chunk.tried;
           if (CoversObject(cv::Rect(x, y, w, h), level.object_boxes)) continue;
-          if (!EvaluateWindow(cascade, level.integral, x, y).accepted(cascade)) continue;
+          if (!EvaluateWindow(walker, level.integral, x, y).accepted(walker)) continue;
+          cv::Mat sample;
+          if (gate != nullptr) {
+            const double f = level.image_per_level;
+            const cv::Rect in_full(static_cast<int>(std::lround(x * f)), static_cast<int>(std::lround(y * f)),
+                                   static_cast<int>(std::lround(w * f)), static_cast<int>(std::lround(h * f)));
+            cv::Mat integral;
+            cv::resize((*level.full)(in_full & cv::Rect(0, 0, level.full->cols, level.full->rows)), sample,
+                       cv::Size(cascade.window_width, cascade.window_height), 0, 0, cv::INTER_AREA);
+            cv::integral(sample, integral, CV_32S);
+            if (!EvaluateWindow(cascade, integral, 0, 0).accepted(cascade)) continue;
+          }
           ++chunk.accepted;
           if (static_cast<int>(chunk.windows.size()) < per_chunk) {
-            chunk.windows.push_back(level.grey(cv::Rect(x, y, w, h)).clone());
+            chunk.windows.push_back(gate != nullptr ? sample : level.grey(cv::Rect(x, y, w, h)).clone());
             ++taken_here;
             x += 3 * kStep;
           }
@@ -307,7 +325,8 @@ StatusOr<TrainingResult> TrainLbpCascade(const std::vector<cv::Mat>& positives,
                                          const std::vector<cv::Mat>& hard_negatives,
                                          const std::vector<BackgroundImage>& backgrounds,
                                          const CascadeTrainerOptions& options, const ParallelFor& parallel_for,
-                                         const std::function<void(const StageReport&)>& progress) {
+                                         const std::function<void(const StageReport&)>& progress,
+                                         const LbpCascade* gate) {
   if (Status s = options.Validate(); !s.ok()) return s;
   const cv::Size window(options.window_width, options.window_height);
   for (std::size_t i = 0; i < positives.size(); ++i) {
@@ -329,7 +348,11 @@ StatusOr<TrainingResult> TrainLbpCascade(const std::vector<cv::Mat>& positives,
   for (std::size_t i = 0; i < hard_negatives.size(); ++i) cv::integral(hard_negatives[i], hard_integrals[i], CV_32S);
   for (const BackgroundImage& background : backgrounds) {
     if (background.grey.type() != CV_8UC1) return Status::Error(background.name + ": background is not an 8-bit grey image");
+    if (gate != nullptr && (background.gate_pixels.type() != CV_8UC1 || background.gate_pixels.size() != background.grey.size())) {
+      return Status::Error(background.name + ": no image in the first look's channel of the same size");
+    }
   }
+  if (gate != nullptr && gate->stages.empty()) return Status::Error("the first look has no stages");
 
   TrainingResult result;
   LbpCascade& cascade = result.cascade;
@@ -339,7 +362,9 @@ StatusOr<TrainingResult> TrainLbpCascade(const std::vector<cv::Mat>& positives,
   cascade.training = {options.min_hit_rate, options.max_false_alarm, options.weight_trim_rate, options.max_weak_per_stage};
 
   const std::vector<PyramidLevel> levels =
-      BuildPyramids(backgrounds, options.window_width, options.window_height, options.pyramid_scale, parallel_for);
+      BuildPyramids(backgrounds, gate != nullptr ? gate->window_width : options.window_width,
+                    gate != nullptr ? gate->window_height : options.window_height, options.pyramid_scale,
+                    gate != nullptr, parallel_for);
   long long background_windows = 0;
   for (const PyramidLevel& level : levels) background_windows += level.windows;
   if (background_windows == 0) return Status::Error("no background image is as large as the window");
@@ -365,7 +390,7 @@ StatusOr<TrainingResult> TrainLbpCascade(const std::vector<cv::Mat>& positives,
       if (EvaluateWindow(cascade, hard_integrals[i], 0, 0).accepted(cascade)) hard.push_back(&hard_negatives[i]);
     }
     const int wanted = wanted_total - static_cast<int>(hard.size());
-    MiningOutcome mined = MineNegatives(cascade, levels, wanted, options.max_windows_tried_per_stage,
+    MiningOutcome mined = MineNegatives(cascade, gate, levels, wanted, options.max_windows_tried_per_stage,
                                         options.seed + 7919ull * static_cast<std::uint64_t>(stage_index), parallel_for);
     const double acceptance = mined.tried > 0 ? static_cast<double>(mined.accepted) / mined.tried : 0.0;
     if (static_cast<int>(mined.windows.size()) < std::max(10, wanted / 2)) {

@@ -46,6 +46,8 @@ struct BackgroundImage {
   std::string name;
   cv::Mat grey;                       // CV_8UC1
   std::vector<cv::Rect> object_boxes;  // pixels of `grey`
+  // Training a second look: the same image in the first look's channel, same size.
+  cv::Mat gate_pixels;
 };
 
 struct StageReport {
@@ -69,10 +71,15 @@ struct TrainingResult {
 // not be taken for the object (another class's objects): every stage trains on those the
 // cascade still accepts, up to half its negatives, besides the mined ones. progress: called
 // after each stage (may be empty).
+// gate: when training a second look (LbpCascade::second_look), the first look. A background
+// window is then mined only where the gate accepts it (on the background's gate_pixels), and the
+// sample is that window of `grey` resampled as SecondLookAccepts does: the second look learns
+// exactly the first look's false alarms. The positives should be those the gate accepts.
 StatusOr<TrainingResult> TrainLbpCascade(const std::vector<cv::Mat>& positives,
                                          const std::vector<cv::Mat>& hard_negatives,
                                          const std::vector<BackgroundImage>& backgrounds,
                                          const CascadeTrainerOptions& options, const ParallelFor& parallel_for,
-                                         const std::function<void(const StageReport&)>& progress);
+                                         const std::function<void(const StageReport&)>& progress,
+                                         const LbpCascade* gate = nullptr);
 
 }  // namespace richmap

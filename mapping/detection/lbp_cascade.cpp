@@ -5,6 +5,8 @@
 #include <map>
 #include <sstream>
 
+#include <opencv2/imgproc.hpp>
+
 namespace richmap {
 
 std::vector<LbpFeature> AllLbpFeatures(int window_width, int window_height) {
@@ -47,6 +49,15 @@ CascadeVerdict EvaluateWindow(const LbpCascade& cascade, const cv::Mat& integral
     ++verdict.stages_passed;
   }
   return verdict;
+}
+
+bool SecondLookAccepts(const LbpCascade& look, const cv::Mat& pixels, const cv::Rect& window) {
+  const cv::Rect inside = window & cv::Rect(0, 0, pixels.cols, pixels.rows);
+  if (inside.width < 3 || inside.height < 3 || look.stages.empty()) return false;
+  cv::Mat patch, integral;
+  cv::resize(pixels(inside), patch, cv::Size(look.window_width, look.window_height), 0, 0, cv::INTER_AREA);
+  cv::integral(patch, integral, CV_32S);
+  return EvaluateWindow(look, integral, 0, 0).accepted(look);
 }
 
 namespace {
@@ -104,7 +115,10 @@ StatusOr<CascadeTraits> CascadeTraitsOfXml(const std::string& xml_text) {
   }
 }
 
-std::string ToOpenCvXml(const LbpCascade& cascade) {
+namespace {
+
+// The body of OpenCV's <cascade> node, the tags from <stageType> to <features>, under `tag`.
+void WriteCascadeNode(std::ostringstream& out, const LbpCascade& cascade, const std::string& tag) {
   // Only the features some stump uses are written, renumbered in order of first use.
   std::map<int, int> renumbered;
   std::vector<int> used;
@@ -113,11 +127,8 @@ std::string ToOpenCvXml(const LbpCascade& cascade) {
       if (renumbered.emplace(stump.feature, static_cast<int>(used.size())).second) used.push_back(stump.feature);
     }
   }
-  std::ostringstream out;
-  out << "<?xml version=\"1.0\"?>\n"
-         "<!-- MB-LBP cascade written by richmap train-detector; loads in OpenCV's cv::CascadeClassifier. -->\n"
-         "<opencv_storage>\n<cascade>\n"
-         "  <stageType>BOOST</stageType>\n  <featureType>LBP</featureType>\n"
+  out << "<" << tag << ">\n"
+      << "  <stageType>BOOST</stageType>\n  <featureType>LBP</featureType>\n"
       << "  <height>" << cascade.window_height << "</height>\n  <width>" << cascade.window_width << "</width>\n"
       << "  <stageParams>\n    <boostType>GAB</boostType>\n"
       << "    <minHitRate>" << FloatText(cascade.training.min_hit_rate) << "</minHitRate>\n"
@@ -146,11 +157,78 @@ std::string ToOpenCvXml(const LbpCascade& cascade) {
     out << "    <_>\n      <rect>\n        " << f.x << ' ' << f.y << ' ' << f.block_width << ' ' << f.block_height
         << "</rect></_>\n";
   }
-  out << "  </features>\n</cascade>\n";
+  out << "  </features>\n";
+  if (tag != "cascade") out << "  <channel>" << ToString(cascade.channel) << "</channel>\n";
+  out << "</" << tag << ">\n";
+}
+
+// Window, features and stages of a node written as above; throws cv::Exception on a node
+// OpenCV cannot convert.
+Status ReadCascadeNode(const cv::FileNode& root, LbpCascade* cascade) {
+  if (static_cast<std::string>(root["featureType"]) != "LBP") return Status::Error("not an LBP cascade (featureType)");
+  if (static_cast<std::string>(root["stageType"]) != "BOOST") return Status::Error("not a boosted cascade (stageType)");
+  cascade->window_width = static_cast<int>(root["width"]);
+  cascade->window_height = static_cast<int>(root["height"]);
+  if (cascade->window_width < 3 || cascade->window_height < 3 || cascade->window_width > 512 ||
+      cascade->window_height > 512) {
+    return Status::Error("window size out of 3..512");
+  }
+  const cv::FileNode features = root["features"];
+  for (const cv::FileNode& node : features) {
+    std::vector<int> rect;
+    node["rect"] >> rect;
+    if (rect.size() != 4) return Status::Error("feature " + std::to_string(cascade->features.size()) + ": rect needs 4 numbers");
+    const LbpFeature f{rect[0], rect[1], rect[2], rect[3]};
+    if (f.x < 0 || f.y < 0 || f.block_width < 1 || f.block_height < 1 ||
+        f.x + 3 * f.block_width > cascade->window_width || f.y + 3 * f.block_height > cascade->window_height) {
+      return Status::Error("feature " + std::to_string(cascade->features.size()) + ": does not fit the window");
+    }
+    cascade->features.push_back(f);
+  }
+  const cv::FileNode stages = root["stages"];
+  if (stages.empty()) return Status::Error("no stages");
+  for (const cv::FileNode& stage_node : stages) {
+    LbpStage stage;
+    const std::string name = "stage " + std::to_string(cascade->stages.size());
+    stage.threshold = static_cast<float>(stage_node["stageThreshold"]);
+    for (const cv::FileNode& weak : stage_node["weakClassifiers"]) {
+      std::vector<int> nodes;
+      std::vector<float> leaves;
+      weak["internalNodes"] >> nodes;
+      weak["leafValues"] >> leaves;
+      if (nodes.size() != 11 || leaves.size() != 2) return Status::Error(name + ": not a stump of 256 categories");
+      LbpStump stump;
+      stump.feature = nodes[2];
+      if (stump.feature < 0 || stump.feature >= static_cast<int>(cascade->features.size())) {
+        return Status::Error(name + ": feature index out of range");
+      }
+      for (int k = 0; k < 8; ++k) stump.left_codes[k] = static_cast<std::uint32_t>(nodes[3 + k]);
+      stump.left_value = leaves[0];
+      stump.right_value = leaves[1];
+      stage.stumps.push_back(stump);
+    }
+    if (stage.stumps.empty()) return Status::Error(name + ": no weak classifiers");
+    cascade->stages.push_back(std::move(stage));
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+std::string ToOpenCvXml(const LbpCascade& cascade) {
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n"
+         "<!-- MB-LBP cascade written by richmap train-detector; loads in OpenCV's cv::CascadeClassifier. -->\n"
+         "<opencv_storage>\n";
+  WriteCascadeNode(out, cascade, "cascade");
   if (cascade.channel != CascadeChannel::kGrey) {
     out << "<richmap_channel>" << ToString(cascade.channel) << "</richmap_channel>\n";
   }
   if (cascade.min_neighbors > 0) out << "<richmap_min_neighbors>" << cascade.min_neighbors << "</richmap_min_neighbors>\n";
+  if (cascade.second_look) {
+    out << "<!-- The second look: run by richmap on each window the cascade above accepts; OpenCV does not read it. -->\n";
+    WriteCascadeNode(out, *cascade.second_look, "richmap_second_look");
+  }
   out << "</opencv_storage>\n";
   return out.str();
 }
@@ -163,53 +241,20 @@ StatusOr<LbpCascade> FromOpenCvXml(const std::string& xml_text) {
     if (!storage.isOpened()) return Status::Error("not readable as OpenCV XML");
     const cv::FileNode root = storage["cascade"];
     if (root.empty()) return Status::Error("not an OpenCV cascade: no <cascade> node");
-    if (static_cast<std::string>(root["featureType"]) != "LBP") return Status::Error("not an LBP cascade (featureType)");
-    if (static_cast<std::string>(root["stageType"]) != "BOOST") return Status::Error("not a boosted cascade (stageType)");
     StatusOr<CascadeTraits> traits = CascadeTraitsOf(storage);
     if (!traits.ok()) return traits.status();
     cascade.channel = traits->channel;
     cascade.min_neighbors = traits->min_neighbors;
-    cascade.window_width = static_cast<int>(root["width"]);
-    cascade.window_height = static_cast<int>(root["height"]);
-    if (cascade.window_width < 3 || cascade.window_height < 3 || cascade.window_width > 512 ||
-        cascade.window_height > 512) {
-      return Status::Error("window size out of 3..512");
-    }
-    const cv::FileNode features = root["features"];
-    for (const cv::FileNode& node : features) {
-      std::vector<int> rect;
-      node["rect"] >> rect;
-      if (rect.size() != 4) return Status::Error("feature " + std::to_string(cascade.features.size()) + ": rect needs 4 numbers");
-      const LbpFeature f{rect[0], rect[1], rect[2], rect[3]};
-      if (f.x < 0 || f.y < 0 || f.block_width < 1 || f.block_height < 1 ||
-          f.x + 3 * f.block_width > cascade.window_width || f.y + 3 * f.block_height > cascade.window_height) {
-        return Status::Error("feature " + std::to_string(cascade.features.size()) + ": does not fit the window");
-      }
-      cascade.features.push_back(f);
-    }
-    const cv::FileNode stages = root["stages"];
-    if (stages.empty()) return Status::Error("no stages");
-    for (const cv::FileNode& stage_node : stages) {
-      LbpStage stage;
-      stage.threshold = static_cast<float>(stage_node["stageThreshold"]);
-      for (const cv::FileNode& weak : stage_node["weakClassifiers"]) {
-        std::vector<int> nodes;
-        std::vector<float> leaves;
-        weak["internalNodes"] >> nodes;
-        weak["leafValues"] >> leaves;
-        if (nodes.size() != 11 || leaves.size() != 2) return Status::Error("stage " + std::to_string(cascade.stages.size()) + ": not a stump of 256 categories");
-        LbpStump stump;
-        stump.feature = nodes[2];
-        if (stump.feature < 0 || stump.feature >= static_cast<int>(cascade.features.size())) {
-          return Status::Error("stage " + std::to_string(cascade.stages.size()) + ": feature index out of range");
-        }
-        for (int k = 0; k < 8; ++k) stump.left_codes[k] = static_cast<std::uint32_t>(nodes[3 + k]);
-        stump.left_value = leaves[0];
-        stump.right_value = leaves[1];
-        stage.stumps.push_back(stump);
-      }
-      if (stage.stumps.empty()) return Status::Error("stage " + std::to_string(cascade.stages.size()) + ": no weak classifiers");
-      cascade.stages.push_back(std::move(stage));
+    if (Status s = ReadCascadeNode(root, &cascade); !s.ok()) return s;
+    const cv::FileNode second = storage["richmap_second_look"];
+    if (!second.empty()) {
+      auto look = std::make_shared<LbpCascade>();
+      if (Status s = ReadCascadeNode(second, look.get()); !s.ok()) return Status::Error("<richmap_second_look>: " + s.message());
+      if (!second["channel"].isString()) return Status::Error("<richmap_second_look>: <channel> is not a name");
+      StatusOr<CascadeChannel> channel = CascadeChannelFromString(static_cast<std::string>(second["channel"]));
+      if (!channel.ok()) return Status::Error("<richmap_second_look>: " + channel.status().message());
+      look->channel = *channel;
+      cascade.second_look = std::move(look);
     }
   } catch (const cv::Exception& e) {
     return Status::Error(std::string("cannot read the cascade: ") + e.what());

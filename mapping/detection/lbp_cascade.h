@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -72,7 +73,18 @@ struct LbpCascade {
   std::vector<LbpFeature> features;
   std::vector<LbpStage> stages;
   LbpTrainingRecord training;
+  // A second look (optional): a cascade on another channel, trained on the windows this one
+  // accepts where there is no object, and run on each window this one accepts before they are
+  // grouped. A red cascade cannot tell an extinguisher from a red painted digit or an alarm
+  // cabinet of its size; their shapes in grey differ. Written as a top-level
+  // <richmap_second_look> (same tags as <cascade>, and its <channel>), which OpenCV does not read:
+  // stock cv::CascadeClassifier runs the first look alone.
+  std::shared_ptr<const LbpCascade> second_look;
 };
+
+// Whether `look` accepts the window `window` (pixels of `pixels`, its channel): the window is
+// resampled to the look's size with area averaging, as training made its samples.
+bool SecondLookAccepts(const LbpCascade& look, const cv::Mat& pixels, const cv::Rect& window);
 
 // Every MB-LBP feature that fits a window: blocks of 1.. w/3 by 1.. h/3 pixels at every position.
 std::vector<LbpFeature> AllLbpFeatures(int window_width, int window_height);

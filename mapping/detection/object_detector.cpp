@@ -88,6 +88,11 @@ StatusOr<std::unique_ptr<CascadeDetector>> CascadeDetector::FromXml(const std::s
     if (options.min_neighbors_from_model && traits->min_neighbors > 0) chosen.min_neighbors = traits->min_neighbors;
     std::unique_ptr<CascadeDetector> detector(new CascadeDetector(object_class, chosen));
     detector->channel_ = traits->channel;
+    if (!storage["richmap_second_look"].empty()) {
+      StatusOr<LbpCascade> ours = FromOpenCvXml(xml_text);
+      if (!ours.ok()) return Status::Error("detector: " + ours.status().message());
+      detector->second_look_ = ours->second_look;
+    }
     if (!detector->impl_->classifier.read(storage.getFirstTopLevelNode()) || detector->impl_->classifier.empty()) {
       return Status::Error("detector: not an OpenCV cascade (XML with a <cascade> node)");
     }
@@ -99,7 +104,33 @@ StatusOr<std::unique_ptr<CascadeDetector>> CascadeDetector::FromXml(const std::s
 
 StatusOr<std::vector<Detection>> CascadeDetector::Detect(const cv::Mat& bgr) {
   if (bgr.empty() || bgr.type() != CV_8UC3) return Status::Error("detector: expected an 8-bit BGR image");
-  return DetectPrepared(PrepareForDetection(bgr, 0, channel_).pixels);
+  return DetectPrepared(PrepareForDetection(bgr, 0, channel_).pixels,
+                        second_look_ ? PrepareForDetection(bgr, 0, second_look_->channel).pixels : cv::Mat());
+}
+
+StatusOr<std::vector<cv::Rect>> CascadeDetector::KeepSecondLook(std::vector<cv::Rect> candidates, const cv::Mat& pixels,
+                                                                 const cv::Mat& second_pixels) const {
+  if (!second_look_) return candidates;
+  if (second_pixels.type() != CV_8UC1 || second_pixels.size() != pixels.size()) {
+    return Status::Error(std::string("detector: the model's second look needs the image in ") +
+                         ToString(second_look_->channel) + " too, of the same size");
+  }
+  std::vector<cv::Rect> kept;
+  for (const cv::Rect& c : candidates) {
+    if (SecondLookAccepts(*second_look_, second_pixels, c)) kept.push_back(c);
+  }
+  return kept;
+}
+
+StatusOr<std::vector<Detection>> CascadeDetector::Grouped(std::vector<cv::Rect> candidates) const {
+  // OpenCV's own grouping, as detectMultiScale applies it to a whole image's candidates.
+  std::vector<int> neighbours;
+  cv::groupRectangles(candidates, neighbours, options_.min_neighbors, 0.2);
+  std::vector<Detection> detections;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    detections.push_back({cv::Rect2d(candidates[i]), object_class_, i < neighbours.size() ? static_cast<float>(neighbours[i]) : 1.0f});
+  }
+  return detections;
 }
 
 namespace {
@@ -178,6 +209,7 @@ StatusOr<std::vector<Detection>> CascadeDetector::DetectAtBeams(const cv::Mat& b
   }
   if (regions.empty()) return std::vector<Detection>{};
   const cv::Mat pixels = PrepareForDetection(bgr(band), 0, channel_).pixels;
+  const cv::Mat second_pixels = second_look_ ? PrepareForDetection(bgr(band), 0, second_look_->channel).pixels : cv::Mat();
   std::vector<cv::Rect> candidates;
   std::vector<cv::Rect> found;
   std::vector<int> neighbours;
@@ -197,6 +229,7 @@ StatusOr<std::vector<Detection>> CascadeDetector::DetectAtBeams(const cv::Mat& b
     const std::size_t earlier_regions_end = candidates.size();
     for (const cv::Rect& f : found) {
       const cv::Rect c = f + cv::Point(r.rect.x, r.rect.y);
+      if (second_look_ && !SecondLookAccepts(*second_look_, second_pixels, c - cv::Point(0, band.y))) continue;
       bool seen = false;
       for (std::size_t j = scale_begins; j < earlier_regions_end && !seen; ++j) {
         seen = std::abs(candidates[j].x - c.x) < same && std::abs(candidates[j].y - c.y) < same;
@@ -204,28 +237,27 @@ StatusOr<std::vector<Detection>> CascadeDetector::DetectAtBeams(const cv::Mat& b
       if (!seen) candidates.push_back(c);
     }
   }
-  // OpenCV's own grouping, as detectMultiScale applies it to a whole image's candidates.
-  cv::groupRectangles(candidates, neighbours, options_.min_neighbors, 0.2);
-  std::vector<Detection> detections;
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    detections.push_back({cv::Rect2d(candidates[i]), object_class_, i < neighbours.size() ? static_cast<float>(neighbours[i]) : 1.0f});
-  }
-  return detections;
+  return Grouped(std::move(candidates));
 }
 
 cv::Size CascadeDetector::window() const { return impl_->classifier.getOriginalWindowSize(); }
 
-StatusOr<std::vector<cv::Rect>> CascadeDetector::Candidates(const cv::Mat& pixels) {
+StatusOr<std::vector<cv::Rect>> CascadeDetector::Candidates(const cv::Mat& pixels, const cv::Mat& second_pixels) {
   if (pixels.empty() || pixels.type() != CV_8UC1) return Status::Error("detector: expected an 8-bit one-channel image");
   std::vector<cv::Rect> boxes;
   std::vector<int> neighbours;
   impl_->classifier.detectMultiScale(pixels, boxes, neighbours, options_.scale_factor, 0, 0,
                                      cv::Size(options_.min_size_pixels, options_.min_size_pixels));
-  return boxes;
+  return KeepSecondLook(std::move(boxes), pixels, second_pixels);
 }
 
-StatusOr<std::vector<Detection>> CascadeDetector::DetectPrepared(const cv::Mat& pixels) {
+StatusOr<std::vector<Detection>> CascadeDetector::DetectPrepared(const cv::Mat& pixels, const cv::Mat& second_pixels) {
   if (pixels.empty() || pixels.type() != CV_8UC1) return Status::Error("detector: expected an 8-bit one-channel image");
+  if (second_look_) {
+    StatusOr<std::vector<cv::Rect>> kept = Candidates(pixels, second_pixels);
+    if (!kept.ok()) return kept.status();
+    return Grouped(std::move(*kept));
+  }
   std::vector<cv::Rect> boxes;
   std::vector<int> neighbours;
   impl_->classifier.detectMultiScale(pixels, boxes, neighbours, options_.scale_factor, options_.min_neighbors, 0,

@@ -91,15 +91,20 @@ class CascadeDetector : public ObjectDetector {
   // (a far object) a few rows about the far beams, at a large one the near beams. The candidates
   // of all scales are then grouped as OpenCV groups them.
   StatusOr<std::vector<Detection>> DetectAtBeams(const cv::Mat& bgr, const LaserHints& hints) override;
-  // On an image already prepared as PrepareForDetection does with channel().
-  StatusOr<std::vector<Detection>> DetectPrepared(const cv::Mat& pixels);
-  // Every window the cascade accepts, before grouping (for curves over min_neighbors).
-  StatusOr<std::vector<cv::Rect>> Candidates(const cv::Mat& pixels);
+  // On an image already prepared as PrepareForDetection does with channel() and, for a model
+  // with a second look, with second_channel() into `second_pixels` (same size).
+  StatusOr<std::vector<Detection>> DetectPrepared(const cv::Mat& pixels, const cv::Mat& second_pixels = {});
+  // Every window the cascade (and its second look) accepts, before grouping (for curves over
+  // min_neighbors).
+  StatusOr<std::vector<cv::Rect>> Candidates(const cv::Mat& pixels, const cv::Mat& second_pixels = {});
   cv::Size window() const;
   // What the model looks at, as its XML says (grey unless it names another).
   CascadeChannel channel() const { return channel_; }
   // The min_neighbors it runs at (the model's, or the caller's).
   int min_neighbors() const { return options_.min_neighbors; }
+  // The model's second look (LbpCascade::second_look), if it has one.
+  const LbpCascade* second_look() const { return second_look_.get(); }
+  CascadeChannel second_channel() const { return second_look_ ? second_look_->channel : channel_; }
 
  private:
   CascadeDetector(ObjectClass object_class, const CascadeDetectorOptions& options);
@@ -108,6 +113,11 @@ class CascadeDetector : public ObjectDetector {
   ObjectClass object_class_;
   CascadeDetectorOptions options_;
   CascadeChannel channel_ = CascadeChannel::kGrey;
+  std::shared_ptr<const LbpCascade> second_look_;
+  // The windows of `candidates` the second look accepts, all of them without one.
+  StatusOr<std::vector<cv::Rect>> KeepSecondLook(std::vector<cv::Rect> candidates, const cv::Mat& pixels,
+                                                  const cv::Mat& second_pixels) const;
+  StatusOr<std::vector<Detection>> Grouped(std::vector<cv::Rect> candidates) const;
 };
 
 // Several detectors (one cascade per class) run on the same image, their boxes together.
