@@ -171,6 +171,111 @@ TEST_CASE("The cascade XML reads back as written, and foreign or truncated XML i
   CHECK(!CascadeDetector::FromXml("garbage", ObjectClass::kGasCylinder, {}).ok());
 }
 
+// A decoy: in the first look's channel just like the object, in the second one unlike it (a
+// light capsule with a dark band, as a red painted digit is red as an extinguisher is, but not
+// shaped like one in grey).
+void DrawDecoy(cv::Mat& image, cv::Rect box) {
+  const int r = box.width / 2;
+  cv::rectangle(image, cv::Rect(box.x, box.y + r, box.width, box.height - 2 * r), cv::Scalar(225), cv::FILLED);
+  cv::circle(image, {box.x + r, box.y + r}, r, cv::Scalar(225), cv::FILLED);
+  cv::circle(image, {box.x + r, box.y + box.height - r}, r, cv::Scalar(225), cv::FILLED);
+  cv::rectangle(image, cv::Rect(box.x, box.y + box.height / 5, box.width, box.height / 8), cv::Scalar(30), cv::FILLED);
+}
+
+// The same scene in two channels: objects alike in both, decoys as objects in the first only.
+struct TwoChannelScene {
+  cv::Mat first, second;
+};
+TwoChannelScene SceneWith(const std::vector<cv::Rect>& objects, const std::vector<cv::Rect>& decoys, std::mt19937_64& rng) {
+  TwoChannelScene scene;
+  scene.first = Clutter({160, 120}, rng);
+  scene.second = scene.first.clone();
+  for (const cv::Rect& box : objects) {
+    DrawObject(scene.first, box);
+    DrawObject(scene.second, box);
+  }
+  for (const cv::Rect& box : decoys) {
+    DrawObject(scene.first, box);
+    DrawDecoy(scene.second, box);
+  }
+  return scene;
+}
+
+TEST_CASE("A second look trained on the first look's false alarms rejects decoys the first look takes, keeps the objects, "
+          "and is written so that stock OpenCV still runs the first look",
+          "[mapping][detection]") {
+  const cv::Size window(12, 24);
+  const LbpCascade first = TrainSmall(window, 4).cascade;
+  // Backgrounds full of decoys, where the first look fires.
+  std::mt19937_64 rng(5);
+  std::vector<BackgroundImage> backgrounds;
+  for (int i = 0; i < 12; ++i) {
+    const TwoChannelScene scene = SceneWith({}, {{20, 20, 14, 28}, {70, 40, 16, 33}, {120, 10, 18, 37}}, rng);
+    backgrounds.push_back({"decoys " + std::to_string(i), scene.second, {}, scene.first});
+  }
+  const SyntheticSet objects = MakeSet(window, 120, 7);  // the object looks alike in both channels
+  CascadeTrainerOptions options;
+  options.window_width = window.width;
+  options.window_height = window.height;
+  options.stages = 3;
+  options.max_weak_per_stage = 20;
+  options.negatives_per_stage = 200;
+  StatusOr<TrainingResult> trained =
+      TrainLbpCascade(objects.positives, {}, backgrounds, options, SequentialFor, {}, &first);
+  REQUIRE(trained.ok());
+  LbpCascade both = first;
+  both.second_look = std::make_shared<LbpCascade>(trained->cascade);
+
+  // Written and read back with its second look; stock OpenCV reads the first look.
+  const std::string xml = ToOpenCvXml(both);
+  StatusOr<LbpCascade> back = FromOpenCvXml(xml);
+  REQUIRE(back.ok());
+  REQUIRE(back->second_look != nullptr);
+  CHECK(back->second_look->stages.size() == trained->cascade.stages.size());
+  CHECK(back->stages.size() == first.stages.size());
+  cv::CascadeClassifier opencv = LoadInOpenCv(xml);
+  CHECK(opencv.getOriginalWindowSize() == window);
+
+  // Fresh scenes: each has one object and one decoy.
+  CascadeDetectorOptions detector_options;
+  detector_options.min_neighbors = 1;
+  detector_options.min_size_pixels = 12;
+  StatusOr<std::unique_ptr<CascadeDetector>> detector = CascadeDetector::FromXml(xml, ObjectClass::kFireExtinguisher, detector_options);
+  REQUIRE(detector.ok());
+  REQUIRE((*detector)->second_look() != nullptr);
+  int objects_first = 0, decoys_first = 0, objects_both = 0, decoys_both = 0;
+  const int scenes = 10;
+  for (int i = 0; i < scenes; ++i) {
+    const cv::Rect object(20 + 3 * i, 30, 14, 28), decoy(100, 20 + 2 * i, 14, 28);
+    const TwoChannelScene scene = SceneWith({object}, {decoy}, rng);
+    auto hits = [](const std::vector<cv::Rect>& boxes, const cv::Rect& truth) {
+      for (const cv::Rect& b : boxes) {
+        if (IntersectionOverUnion(cv::Rect2d(b), cv::Rect2d(truth)) >= 0.4) return 1;
+      }
+      return 0;
+    };
+    std::vector<cv::Rect> found;
+    std::vector<int> neighbours;
+    opencv.detectMultiScale(scene.first, found, neighbours, 1.1, 1, 0, cv::Size(12, 12));
+    objects_first += hits(found, object);
+    decoys_first += hits(found, decoy);
+    StatusOr<std::vector<Detection>> detected = (*detector)->DetectPrepared(scene.first, scene.second);
+    REQUIRE(detected.ok());
+    std::vector<cv::Rect> boxes;
+    for (const Detection& d : *detected) boxes.push_back(cv::Rect(d.box_pixels));
+    objects_both += hits(boxes, object);
+    decoys_both += hits(boxes, decoy);
+  }
+  INFO("first look: " << objects_first << " objects, " << decoys_first << " decoys; with the second look: "
+                      << objects_both << " objects, " << decoys_both << " decoys, of " << scenes);
+  CHECK(decoys_first >= scenes - 2);     // the first look alone takes the decoys...
+  CHECK(decoys_both <= 1);               // ...the second look turns them away...
+  CHECK(objects_both >= objects_first - 1);  // ...and keeps the objects
+  CHECK(objects_both >= scenes - 2);
+  // Without the second channel the detector says what it needs.
+  CHECK_THAT((*detector)->DetectPrepared(Clutter({160, 120}, rng)).status().message(), Catch::Contains("second look"));
+}
+
 TEST_CASE("A redness cascade names its channel in the XML, loads in stock OpenCV, and sees red, not skin or grey",
           "[mapping][detection]") {
   TrainingResult result = TrainSmall({12, 24}, 2);
