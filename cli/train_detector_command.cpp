@@ -36,6 +36,10 @@ StatusOr<cv::Size> ParseWindow(const std::string& text) {
 
 }  // namespace
 
+// A second look stops when the first look's false alarms run out, after five or six stages
+// on the shipped sets; this bounds it.
+constexpr int kSecondLookMaxStages = 10;
+
 int RunTrainDetector(const std::vector<std::string>& args) {
   Flags flags("train-detector",
               "Trains a cascade of boosted stumps on MB-LBP features (Viola-Jones, as the thesis's detector)\n"
@@ -60,7 +64,8 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   flags.Double("min-hit-rate", 0.995, "each stage keeps at least this share of the positives");
   flags.Double("max-false-alarm", 0.5, "each stage passes at most this share of its negatives");
   flags.Int("max-weak", 100, "most weak classifiers per stage");
-  flags.Int("negatives-per-stage", 0, "negative windows mined per stage (0: as many as positives)");
+  flags.Int("negatives-per-stage", 0,
+            "negative windows mined per stage (0: as many as positives; 1000 for a second look)");
   flags.Int("copies", 4, "jittered copies per labelled box, besides the box and its mirror");
   flags.Double("max-rotation", 4.0,
                "jittered copies are turned by up to this many degrees (photos held by hand lean;\n"
@@ -73,6 +78,9 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   flags.Int("min-neighbors", 0,
             "the operating point to record in the XML, measured on held-out photos: detect, serve and\n"
             "                            map then need more than this many overlapping windows (0: none recorded)");
+  flags.String("second-look", "",
+               "then train a second look on this channel (grey) for the model just trained, as\n"
+               "                            --second-look-of does, and write both into --out: one command for both");
   flags.String("second-look-of", "",
                "train a second look for this model (its XML) instead of a new model: a cascade on --channel\n"
                "                            trained on the windows the model accepts where there is no object, written\n"
@@ -97,6 +105,16 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   }
   // A second look: the first model gates what is trained on, and the images are read in both channels.
   std::optional<LbpCascade> gate;
+  if (!flags.GetString("second-look").empty()) {
+    if (!flags.GetString("second-look-of").empty()) {
+      std::cerr << "train-detector: --second-look trains a model and its second look; --second-look-of only the latter: give one\n";
+      return 2;
+    }
+    if (StatusOr<CascadeChannel> c = CascadeChannelFromString(flags.GetString("second-look")); !c.ok()) {
+      std::cerr << "train-detector: --second-look: " << c.status().message() << "\n";
+      return 2;
+    }
+  }
   if (!flags.GetString("second-look-of").empty()) {
     StatusOr<std::string> xml = ReadTextFile(flags.GetString("second-look-of"));
     if (!xml.ok()) {
@@ -129,6 +147,10 @@ int RunTrainDetector(const std::vector<std::string>& args) {
   options.max_false_alarm = flags.GetDouble("max-false-alarm");
   options.max_weak_per_stage = static_cast<int>(flags.GetInt("max-weak"));
   options.negatives_per_stage = static_cast<int>(flags.GetInt("negatives-per-stage"));
+  // A first look lets through about 1 window in 10^5 of the backgrounds: a few thousand in all,
+  // too few to match thousands of positives stage after stage.
+  constexpr int kSecondLookNegativesPerStage = 1000;
+  if (gate && !flags.WasGiven("negatives-per-stage")) options.negatives_per_stage = kSecondLookNegativesPerStage;
   options.seed = static_cast<std::uint64_t>(flags.GetInt("seed"));
   if (Status s = options.Validate(); !s.ok()) {
     std::cerr << "train-detector: " << s.message() << "\n";
@@ -348,6 +370,28 @@ int RunTrainDetector(const std::vector<std::string>& args) {
                             {"threads", pool.size()},
                             {"seconds", seconds}};
   std::cout << summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
+  if (!flags.GetString("second-look").empty()) {
+    // The same data and jitter on the other channel, gated by the model just written; the
+    // operating point given applies to the pair, so it is written with the second look.
+    std::vector<std::string> second;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      const bool with_value = a == "--second-look" || a == "--channel" || a == "--stages" || a == "--window";
+      if (with_value) {
+        ++i;
+        continue;
+      }
+      if (a.rfind("--second-look=", 0) == 0 || a.rfind("--channel=", 0) == 0 || a.rfind("--stages=", 0) == 0 ||
+          a.rfind("--window=", 0) == 0) {
+        continue;
+      }
+      second.push_back(a);
+    }
+    second.insert(second.end(), {"--channel", flags.GetString("second-look"), "--second-look-of", flags.GetString("out"),
+                                 "--stages", std::to_string(kSecondLookMaxStages)});
+    std::cerr << "train-detector: the second look, on " << flags.GetString("second-look") << "\n";
+    return RunTrainDetector(second);
+  }
   return 0;
 }
 

@@ -54,12 +54,34 @@ execute_process(COMMAND "${RICHMAP}" ${train} --positives "${OUT}/good" --stages
 if(NOT rc EQUAL 0 OR NOT err MATCHES "stage  0: hit rate")
   message(FATAL_ERROR "training failed (${rc}):\n${out}\n${err}")
 endif()
+# The same with a second look in grey, in one command: both cascades in one file, detect runs both.
+execute_process(COMMAND "${RICHMAP}" train-detector --class gas_cylinder --label-classes 2 --window 12x36 --stages 6
+                        --positives "${OUT}/good" --second-look grey --out "${OUT}/m2.xml"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err MATCHES "the second look, on grey")
+  message(FATAL_ERROR "training with a second look failed (${rc}):\n${out}\n${err}")
+endif()
+file(READ "${OUT}/m2.xml" xml2)
+if(NOT xml2 MATCHES "<richmap_second_look>" OR NOT xml2 MATCHES "<channel>grey</channel>")
+  message(FATAL_ERROR "m2.xml holds no second look")
+endif()
+expect_error("second look of a missing model" "absent.xml: cannot open" train-detector --class gas_cylinder
+             --positives "${OUT}/good" --out "${OUT}/m3.xml" --second-look-of "${OUT}/absent.xml")
+expect_error("second look twice" "m2.xml already has a second look" train-detector --class gas_cylinder --label-classes 2
+             --window 12x36 --positives "${OUT}/good" --out "${OUT}/m3.xml" --second-look-of "${OUT}/m2.xml")
+expect_error("second look on no channel" "--second-look: unknown channel 'blue'" ${train} --positives "${OUT}/good"
+             --second-look blue)
 execute_process(COMMAND "${RICHMAP}" sim --world warehouse --duration 30 --seed 4 --camera-rate 1 --thermal-rate 0.1
                         --out-log "${OUT}/w.log" --labelled-frames "${OUT}/held_out" RESULT_VARIABLE rc ERROR_VARIABLE err)
 execute_process(COMMAND "${RICHMAP}" detect --model "${OUT}/m.xml" --class gas_cylinder --images "${OUT}/held_out"
                         --label-classes 2 --curve "${OUT}/curve" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "\"box_recall\"")
   message(FATAL_ERROR "detect failed (${rc}):\n${out}\n${err}")
+endif()
+execute_process(COMMAND "${RICHMAP}" detect --model "${OUT}/m2.xml" --class gas_cylinder --images "${OUT}/held_out"
+                        --label-classes 2 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "\"box_recall\"")
+  message(FATAL_ERROR "detect with a second look failed (${rc}):\n${out}\n${err}")
 endif()
 if(NOT EXISTS "${OUT}/curve.csv" OR NOT EXISTS "${OUT}/curve.png")
   message(FATAL_ERROR "detect wrote no curve")
