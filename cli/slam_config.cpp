@@ -99,6 +99,11 @@ void Fields(B& b, SlamOptions* o) {
     g.Bind("loop_sigma_radians", &o->graph.loop_sigma_radians);
     g.Bind("loop_robust_scale", &o->graph.loop_robust_scale);
     g.Bind("optimize_every_nodes", &o->graph.optimize_every_nodes);
+    g.Bind("point_to_line_without_odometry", &o->graph.point_to_line_without_odometry);
+    g.Bind("keyframe_seconds", &o->graph.keyframe_seconds);
+    g.Bind("track_speed_seconds", &o->graph.track_speed_seconds);
+    g.Bind("track_prior_sigma_meters", &o->graph.track_prior_sigma_meters);
+    g.Bind("track_prior_sigma_radians", &o->graph.track_prior_sigma_radians);
   }
 }
 

@@ -35,6 +35,7 @@ add_library(richmap_mapping STATIC
   slam/rbpf_slam.cpp
   slam/pose_graph.cpp
   slam/odometry_interpolation.cpp
+  slam/point_to_line_matcher.cpp
   slam/graph_slam.cpp
 )
 target_link_libraries(richmap_mapping PUBLIC

@@ -35,6 +35,7 @@ richmap_test(mapping_tests
     mapping/slam/slam_test.cpp
     mapping/slam/pose_graph_test.cpp
     mapping/slam/odometry_interpolation_test.cpp
+    mapping/slam/point_to_line_test.cpp
     mapping/detection/lbp_cascade_test.cpp
   LIBS richmap_mapping opencv_calib3d)
 

@@ -79,6 +79,38 @@ void GraphSlam::InsertIntoLocalMap(int node) {
   insertion.beam_stride = std::max<int>(1, static_cast<int>(nodes_[node].scan->beam_count() / 360));
   InsertScan(*nodes_[node].scan, graph_.poses()[node], insertion, &local_map_);
   motion_field_stale_ = true;
+  reference_stale_ = true;
+}
+
+void GraphSlam::RebuildReference() {
+  reference_.Clear();
+  for (int i = local_map_first_; i < static_cast<int>(nodes_.size()); ++i) {
+    if (nodes_[i].surface) reference_.Add(*nodes_[i].surface, graph_.poses()[i]);
+  }
+  if (keyframe_surface_ && !nodes_.empty() && keyframe_stamp_seconds_ > nodes_.back().stamp_seconds) {
+    reference_.Add(*keyframe_surface_, keyframe_pose_);
+  }
+  reference_stale_ = false;
+}
+
+Rigid2 GraphSlam::TrackedSpeed(double stamp_seconds, double dt) const {
+  (void)stamp_seconds;
+  const double window = options_.graph.track_speed_seconds;
+  if (tracked_.size() >= 2 && dt < 1e3) {
+    const auto& [newest_stamp, newest] = tracked_.back();
+    for (const auto& [stamp, pose] : tracked_) {
+      const double span = newest_stamp - stamp;
+      if (span > window || span <= 0.0) continue;
+      if (span < 0.25 * window) break;  // too short to tell a speed from jitter
+      const Rigid2 motion = pose.inverse() * newest;
+      const double ratio = std::min(2.0, dt / span);
+      return Rigid2{ratio * motion.x_meters, ratio * motion.y_meters, ratio * motion.theta_radians};
+    }
+  }
+  const int last = static_cast<int>(nodes_.size()) - 1;
+  if (last < 1) return Rigid2{};
+  return KeptSpeed(graph_.poses()[last - 1], nodes_[last - 1].stamp_seconds, graph_.poses()[last], nodes_[last].stamp_seconds,
+                   dt);
 }
 
 void GraphSlam::RebuildLocalMap() {
@@ -100,7 +132,12 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   if (nodes_.empty()) {
     const Rigid2 start = options_.use_odometry ? *odom_from_robot : Rigid2{};
     graph_.AddNode(start);
-    nodes_.push_back({scan.stamp_seconds, std::make_shared<const LaserScan>(scan), 0.0});
+    nodes_.push_back({scan.stamp_seconds, std::make_shared<const LaserScan>(scan), 0.0, nullptr});
+    if (!options_.use_odometry && options_.graph.point_to_line_without_odometry) {
+      nodes_.back().surface = std::make_shared<const SurfacePoints>(SurfaceOf(scan, options_.max_usable_range_meters));
+    }
+    tracked_.clear();
+    tracked_.emplace_back(scan.stamp_seconds, start);
     scan_bytes_ += sizeof(LaserScan) + scan.range_meters.size() * sizeof(float) * 2;
     odometry_at_node_ = odom_from_robot.value_or(Rigid2{});
     first_position_meters_ = start.translation();
@@ -127,15 +164,48 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
       motion_matcher_.BuildField(local_map_, latest.translation(), &motion_field_);
       motion_field_stale_ = false;
     }
+    // Only for scans a moment apart, whose motion is under a cell: scans seconds apart (a log
+    // that kept one in fifteen) move cells, which the correlative search and the hill climb
+    // resolve, and there the speed says little and clutter offers wrong neighbours.
+    const bool point_to_line =
+        options_.graph.point_to_line_without_odometry && seconds_since_last_scan <= options_.graph.keyframe_seconds;
+    if (!point_to_line) tracked_refined_ = false;
     Rigid2 kept_speed;
-    if (last > 0) {
+    if (point_to_line) {
+      kept_speed = TrackedSpeed(scan.stamp_seconds, seconds_since_last_scan);
+    } else if (last > 0) {
       kept_speed = KeptSpeed(graph_.poses()[last - 1], nodes_[last - 1].stamp_seconds, last_pose, nodes_[last].stamp_seconds,
                              seconds_since_last_scan);
     }
     const CorrelativeResult chosen = MatchMotion(options_, motion_matcher_, motion_field_, local_map_, prepared, latest,
                                                  kept_speed, seconds_since_last_scan, last_match_score_, parallel_);
     last_match_score_ = chosen.score;
-    increment = last_pose.inverse() * chosen.pose;
+    Rigid2 estimate = chosen.pose;
+    if (point_to_line) {
+      if (reference_stale_) RebuildReference();
+      const GraphSlamOptions& g = options_.graph;
+      const PointToLineResult refined = MatchPointToLine(reference_, scan, chosen.pose, latest * kept_speed,
+                                                         Information(g.track_prior_sigma_meters, g.track_prior_sigma_radians),
+                                                         point_to_line_);
+      if (refined.used > 0 && refined.paired >= options_.min_matched_fraction * refined.used) {
+        estimate = refined.pose;
+        tracked_information_ = refined.information;
+        tracked_refined_ = true;
+      } else {
+        tracked_refined_ = false;
+      }
+      tracked_.emplace_back(scan.stamp_seconds, estimate);
+      while (tracked_.size() > 2 && tracked_.back().first - tracked_.front().first > 2.0 * g.track_speed_seconds) {
+        tracked_.pop_front();
+      }
+      if (scan.stamp_seconds - keyframe_stamp_seconds_ >= g.keyframe_seconds || scan.stamp_seconds < keyframe_stamp_seconds_) {
+        keyframe_surface_ = std::make_shared<const SurfacePoints>(SurfaceOf(scan, options_.max_usable_range_meters));
+        keyframe_pose_ = estimate;
+        keyframe_stamp_seconds_ = scan.stamp_seconds;
+        reference_stale_ = true;
+      }
+    }
+    increment = last_pose.inverse() * estimate;
   }
   const Eigen::Vector2d position = (last_pose * increment).translation();
   const double from_start = (position - first_position_meters_).norm();
@@ -193,13 +263,20 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   }
   // Climbed once only: from a converged pose a second climb's first 5 cm steps can hop a
   // cell along a corridor.
-  const MatchResult match = searched ? searched->second : matcher_.Optimize(local_map_, prepared, prior);
-  const bool trusted = !prepared.endpoints.empty() &&
-                       match.matched_beams >= options_.min_matched_fraction * prepared.endpoints.size();
+  const bool refined_front_end = !options_.use_odometry && tracked_refined_;
+  const MatchResult match = searched            ? searched->second
+                            : refined_front_end ? matcher_.Evaluate(local_map_, prepared, prior)
+                                                : matcher_.Optimize(local_map_, prepared, prior);
+  const bool trusted = refined_front_end ? true
+                                         : !prepared.endpoints.empty() &&
+                                               match.matched_beams >= options_.min_matched_fraction * prepared.endpoints.size();
   const Rigid2 pose = trusted ? match.pose : prior;
   const int node = graph_.AddNode(pose);
   nodes_.push_back({scan.stamp_seconds, std::make_shared<const LaserScan>(scan),
-                    nodes_[last].path_meters + (pose.translation() - last_pose.translation()).norm()});
+                    nodes_[last].path_meters + (pose.translation() - last_pose.translation()).norm(), nullptr});
+  if (!options_.use_odometry && options_.graph.point_to_line_without_odometry) {
+    nodes_.back().surface = std::make_shared<const SurfacePoints>(SurfaceOf(scan, options_.max_usable_range_meters));
+  }
   scan_bytes_ += sizeof(LaserScan) + scan.range_meters.size() * sizeof(float) * 2;
   statistics_.map_megabytes = scan_bytes_ / (1024.0 * 1024.0);
   PoseGraphEdge edge;
@@ -208,7 +285,8 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   edge.from_to = last_pose.inverse() * pose;
   // An untrusted match leaves only the prior: worth far less than a match.
   edge.information =
-      trusted ? ShapedInformation(MatchHessian(matcher_, local_map_, prepared, pose), pose.theta_radians,
+      trusted ? ShapedInformation(refined_front_end ? tracked_information_ : MatchHessian(matcher_, local_map_, prepared, pose),
+                                  pose.theta_radians,
                                   options_.graph.sequential_sigma_meters, options_.graph.sequential_sigma_radians,
                                   options_.graph.weakest_sigma_meters)
               : Information(0.2, DegreesToRadians(5.0));
@@ -308,7 +386,13 @@ void GraphSlam::TryLoopClosure(int node, const PreparedScan& prepared) {
 }
 
 void GraphSlam::OptimizeGraph() {
+  const int last = static_cast<int>(nodes_.size()) - 1;
+  const Rigid2 last_before = graph_.poses()[last];
   graph_.Optimize();
+  // The scans tracked since the last node move with it: their speed is unchanged.
+  const Rigid2 correction = graph_.poses()[last] * last_before.inverse();
+  for (auto& [stamp, pose] : tracked_) pose = correction * pose;
+  keyframe_pose_ = correction * keyframe_pose_;
   ++statistics_.optimizations;
   last_optimized_node_ = static_cast<int>(nodes_.size()) - 1;
   closures_since_optimization_ = 0;

@@ -14,6 +14,7 @@
 //   The map is drawn from the corrected poses (Map()).
 // Pure: no threads of its own; the correlative search runs through the caller's ParallelFor.
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "mapping/grid/occupancy_grid.h"
 #include "mapping/sensor/laser_scan.h"
 #include "mapping/slam/correlative_matcher.h"
+#include "mapping/slam/point_to_line_matcher.h"
 #include "mapping/slam/pose_graph.h"
 #include "mapping/slam/rbpf_slam.h"
 #include "mapping/slam/scan_matcher.h"
@@ -67,7 +69,12 @@ class GraphSlam {
     double stamp_seconds = 0.0;
     std::shared_ptr<const LaserScan> scan;
     double path_meters = 0.0;  // distance travelled from the first node, along the estimate
+    std::shared_ptr<const SurfacePoints> surface;  // without odometry, for the point-to-line front end
   };
+  // Without odometry: the motion since `latest` in `dt` had the robot kept the speed of its
+  // last tracked scans (none known: the last nodes' speed).
+  Rigid2 TrackedSpeed(double stamp_seconds, double dt) const;
+  void RebuildReference();
   void RebuildLocalMap();
   void InsertIntoLocalMap(int node);
   void TryLoopClosure(int node, const PreparedScan& prepared);
@@ -94,6 +101,17 @@ class GraphSlam {
   bool motion_field_stale_ = true;
   CorrelativeField loop_field_;  // rebuilt for every search; kept for its memory
   double last_match_score_ = 0.0;
+  // Without odometry: the front end's readings and the last tracked scan as points with normals,
+  // and the tracked poses of the last scans (by stamp).
+  PointToLineOptions point_to_line_;
+  ReferencePoints reference_;
+  bool reference_stale_ = true;
+  std::shared_ptr<const SurfacePoints> keyframe_surface_;
+  Rigid2 keyframe_pose_;
+  double keyframe_stamp_seconds_ = -1e300;
+  std::deque<std::pair<double, Rigid2>> tracked_;
+  Eigen::Matrix3d tracked_information_ = Eigen::Matrix3d::Zero();  // the last refinement's, of its points
+  bool tracked_refined_ = false;
   // The last closure found, waiting for one that agrees (or already in the graph).
   struct PendingClosure {
     PoseGraphEdge edge;

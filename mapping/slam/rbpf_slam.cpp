@@ -52,6 +52,13 @@ Status SlamOptions::Validate() const {
 
 Status GraphSlamOptions::Validate() const {
   if (local_map_nodes < 1 || local_map_nodes > 1000) return Status::Error("slam.graph.local_map_nodes: must be 1..1000");
+  if (!(keyframe_seconds > 0.0 && keyframe_seconds <= 10.0)) return Status::Error("slam.graph.keyframe_seconds: must be in (0, 10]");
+  if (!(track_speed_seconds > 0.0 && track_speed_seconds <= 10.0)) {
+    return Status::Error("slam.graph.track_speed_seconds: must be in (0, 10]");
+  }
+  if (!(track_prior_sigma_meters > 0.0) || !(track_prior_sigma_radians > 0.0)) {
+    return Status::Error("slam.graph.track_prior_sigma_*: must be > 0");
+  }
   if (!(sequential_sigma_meters > 0.0) || !(sequential_sigma_radians > 0.0) || !(loop_sigma_meters > 0.0) ||
       !(loop_sigma_radians > 0.0)) {
     return Status::Error("slam.graph.*_sigma_*: must be > 0");

@@ -93,6 +93,18 @@ struct GraphSlamOptions {
   // The graph is optimised once closures were added and this many readings passed since the
   // last optimisation: closures come in runs as a loop is re-entered, one solve serves the run.
   int optimize_every_nodes = 10;
+  // Without odometry: every scan's correlative match is refined by point-to-line least squares
+  // (PointToLineMatcher) on the front end's readings and the scan tracked a moment before, and a
+  // reading's match is that refinement. The correlative search works in whole cells and ranks
+  // poses by a score averaged over points: down a corridor a 40 Hz scan moves less than a cell,
+  // and the few points on a wall ahead, the only ones that say how far, count for little beside
+  // the side walls' hundreds; the robot then seems to stop. Where no point constrains a
+  // direction, the robot's speed over the last `track_speed_seconds` carries it on.
+  bool point_to_line_without_odometry = true;
+  double keyframe_seconds = 0.25;        // how old the tracked scan on the reference may get
+  double track_speed_seconds = 0.5;
+  double track_prior_sigma_meters = 0.03;  // of the speed's prediction, per scan
+  double track_prior_sigma_radians = DegreesToRadians(1.0);
   Status Validate() const;
 };
 
