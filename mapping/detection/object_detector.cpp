@@ -122,7 +122,7 @@ StatusOr<std::vector<cv::Rect>> CascadeDetector::KeepSecondLook(std::vector<cv::
   return kept;
 }
 
-StatusOr<std::vector<Detection>> CascadeDetector::Grouped(std::vector<cv::Rect> candidates) const {
+std::vector<Detection> CascadeDetector::Grouped(std::vector<cv::Rect> candidates) const {
   // OpenCV's own grouping, as detectMultiScale applies it to a whole image's candidates.
   std::vector<int> neighbours;
   cv::groupRectangles(candidates, neighbours, options_.min_neighbors, 0.2);

@@ -117,7 +117,7 @@ class CascadeDetector : public ObjectDetector {
   // The windows of `candidates` the second look accepts, all of them without one.
   StatusOr<std::vector<cv::Rect>> KeepSecondLook(std::vector<cv::Rect> candidates, const cv::Mat& pixels,
                                                   const cv::Mat& second_pixels) const;
-  StatusOr<std::vector<Detection>> Grouped(std::vector<cv::Rect> candidates) const;
+  std::vector<Detection> Grouped(std::vector<cv::Rect> candidates) const;
 };
 
 // Several detectors (one cascade per class) run on the same image, their boxes together.

@@ -93,8 +93,7 @@ void GraphSlam::RebuildReference() {
   reference_stale_ = false;
 }
 
-Rigid2 GraphSlam::TrackedSpeed(double stamp_seconds, double dt) const {
-  (void)stamp_seconds;
+Rigid2 GraphSlam::TrackedSpeed(double dt) const {
   const double window = options_.graph.track_speed_seconds;
   if (tracked_.size() >= 2 && dt < 1e3) {
     const auto& [newest_stamp, newest] = tracked_.back();
@@ -172,7 +171,7 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
     if (!point_to_line) tracked_refined_ = false;
     Rigid2 kept_speed;
     if (point_to_line) {
-      kept_speed = TrackedSpeed(scan.stamp_seconds, seconds_since_last_scan);
+      kept_speed = TrackedSpeed(seconds_since_last_scan);
     } else if (last > 0) {
       kept_speed = KeptSpeed(graph_.poses()[last - 1], nodes_[last - 1].stamp_seconds, last_pose, nodes_[last].stamp_seconds,
                              seconds_since_last_scan);

@@ -73,7 +73,7 @@ class GraphSlam {
   };
   // Without odometry: the motion since `latest` in `dt` had the robot kept the speed of its
   // last tracked scans (none known: the last nodes' speed).
-  Rigid2 TrackedSpeed(double stamp_seconds, double dt) const;
+  Rigid2 TrackedSpeed(double dt) const;
   void RebuildReference();
   void RebuildLocalMap();
   void InsertIntoLocalMap(int node);
