@@ -106,6 +106,10 @@ Rigid2 GraphSlam::TrackedSpeed(double dt) const {
       return Rigid2{ratio * motion.x_meters, ratio * motion.y_meters, ratio * motion.theta_radians};
     }
   }
+  return NodesSpeed(dt);
+}
+
+Rigid2 GraphSlam::NodesSpeed(double dt) const {
   const int last = static_cast<int>(nodes_.size()) - 1;
   if (last < 1) return Rigid2{};
   return KeptSpeed(graph_.poses()[last - 1], nodes_[last - 1].stamp_seconds, graph_.poses()[last], nodes_[last].stamp_seconds,
@@ -149,6 +153,12 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
 
   const int last = static_cast<int>(nodes_.size()) - 1;
   const Rigid2 last_pose = graph_.poses()[last];
+  // A scan that becomes both the tracked keyframe and a reading has its surface made once.
+  std::shared_ptr<const SurfacePoints> surface;
+  auto surface_of_scan = [&] {
+    if (!surface) surface = std::make_shared<const SurfacePoints>(SurfaceOf(scan, options_.max_usable_range_meters));
+    return surface;
+  };
   if (options_.use_odometry && odometry_restarted_) {
     odometry_at_node_ = *odom_from_robot * latest_node_from_robot_.inverse();
     odometry_restarted_ = false;
@@ -169,13 +179,7 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
     const bool point_to_line =
         options_.graph.point_to_line_without_odometry && seconds_since_last_scan <= options_.graph.keyframe_seconds;
     if (!point_to_line) tracked_refined_ = false;
-    Rigid2 kept_speed;
-    if (point_to_line) {
-      kept_speed = TrackedSpeed(seconds_since_last_scan);
-    } else if (last > 0) {
-      kept_speed = KeptSpeed(graph_.poses()[last - 1], nodes_[last - 1].stamp_seconds, last_pose, nodes_[last].stamp_seconds,
-                             seconds_since_last_scan);
-    }
+    const Rigid2 kept_speed = point_to_line ? TrackedSpeed(seconds_since_last_scan) : NodesSpeed(seconds_since_last_scan);
     const CorrelativeResult chosen = MatchMotion(options_, motion_matcher_, motion_field_, local_map_, prepared, latest,
                                                  kept_speed, seconds_since_last_scan, last_match_score_, parallel_);
     last_match_score_ = chosen.score;
@@ -198,7 +202,7 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
         tracked_.pop_front();
       }
       if (scan.stamp_seconds - keyframe_stamp_seconds_ >= g.keyframe_seconds || scan.stamp_seconds < keyframe_stamp_seconds_) {
-        keyframe_surface_ = std::make_shared<const SurfacePoints>(SurfaceOf(scan, options_.max_usable_range_meters));
+        keyframe_surface_ = surface_of_scan();
         keyframe_pose_ = estimate;
         keyframe_stamp_seconds_ = scan.stamp_seconds;
         reference_stale_ = true;
@@ -266,16 +270,13 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   const MatchResult match = searched            ? searched->second
                             : refined_front_end ? matcher_.Evaluate(local_map_, prepared, prior)
                                                 : matcher_.Optimize(local_map_, prepared, prior);
-  const bool trusted = refined_front_end ? true
-                                         : !prepared.endpoints.empty() &&
-                                               match.matched_beams >= options_.min_matched_fraction * prepared.endpoints.size();
+  const bool trusted = refined_front_end || (!prepared.endpoints.empty() &&
+                                             match.matched_beams >= options_.min_matched_fraction * prepared.endpoints.size());
   const Rigid2 pose = trusted ? match.pose : prior;
   const int node = graph_.AddNode(pose);
   nodes_.push_back({scan.stamp_seconds, std::make_shared<const LaserScan>(scan),
                     nodes_[last].path_meters + (pose.translation() - last_pose.translation()).norm(), nullptr});
-  if (!options_.use_odometry && options_.graph.point_to_line_without_odometry) {
-    nodes_.back().surface = std::make_shared<const SurfacePoints>(SurfaceOf(scan, options_.max_usable_range_meters));
-  }
+  if (!options_.use_odometry && options_.graph.point_to_line_without_odometry) nodes_.back().surface = surface_of_scan();
   scan_bytes_ += sizeof(LaserScan) + scan.range_meters.size() * sizeof(float) * 2;
   statistics_.map_megabytes = scan_bytes_ / (1024.0 * 1024.0);
   PoseGraphEdge edge;

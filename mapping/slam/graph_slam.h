@@ -74,6 +74,8 @@ class GraphSlam {
   // Without odometry: the motion since `latest` in `dt` had the robot kept the speed of its
   // last tracked scans (none known: the last nodes' speed).
   Rigid2 TrackedSpeed(double dt) const;
+  // The motion in `dt` at the speed of the last two readings (none before there are two).
+  Rigid2 NodesSpeed(double dt) const;
   void RebuildReference();
   void RebuildLocalMap();
   void InsertIntoLocalMap(int node);
