@@ -325,9 +325,10 @@ int MapLog(Slam& slam, const Flags& flags, const SlamOptions& options, const car
     }
   } else {
     std::fprintf(stderr,
-                 "slam: %d scans, %d processed, %d rejected; %d loop closures of %d searches, %d optimisations; %.1f s of "
+                 "slam: %d scans, %d processed, %d rejected; %d loop closures of %d searches (%d matches too far from the "
+                 "estimate for its uncertainty), %d optimisations; %.1f s of "
                  "data in %.1f s wall (%.1fx real time) on %d threads; peak memory %.0f MB\n",
-                 st.scans, st.processed, st.rejected, st.loop_closures, st.loop_searches, st.optimizations, data_seconds, wall,
+                 st.scans, st.processed, st.rejected, st.loop_closures, st.loop_searches, st.loop_inconsistent, st.optimizations, data_seconds, wall,
                  data_seconds / std::max(wall, 1e-9), pool.size(), PeakMemoryMegabytes());
   }
   return 0;

@@ -95,6 +95,7 @@ void Fields(B& b, SlamOptions* o) {
     g.Bind("loop_confirm_within_nodes", &o->graph.loop_confirm_within_nodes);
     g.Bind("loop_confirm_meters", &o->graph.loop_confirm_meters);
     g.Bind("loop_confirm_radians", &o->graph.loop_confirm_radians);
+    g.Bind("loop_max_squared_mahalanobis", &o->graph.loop_max_squared_mahalanobis);
     g.Bind("loop_sigma_meters", &o->graph.loop_sigma_meters);
     g.Bind("loop_sigma_radians", &o->graph.loop_sigma_radians);
     g.Bind("loop_robust_scale", &o->graph.loop_robust_scale);

@@ -135,7 +135,7 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   if (nodes_.empty()) {
     const Rigid2 start = options_.use_odometry ? *odom_from_robot : Rigid2{};
     graph_.AddNode(start);
-    nodes_.push_back({scan.stamp_seconds, std::make_shared<const LaserScan>(scan), 0.0, nullptr});
+    nodes_.push_back({scan.stamp_seconds, std::make_shared<const LaserScan>(scan), 0.0, nullptr, Rigid2{}, Eigen::Matrix3d::Zero()});
     if (!options_.use_odometry && options_.graph.point_to_line_without_odometry) {
       nodes_.back().surface = std::make_shared<const SurfacePoints>(SurfaceOf(scan, options_.max_usable_range_meters));
     }
@@ -275,7 +275,8 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   const Rigid2 pose = trusted ? match.pose : prior;
   const int node = graph_.AddNode(pose);
   nodes_.push_back({scan.stamp_seconds, std::make_shared<const LaserScan>(scan),
-                    nodes_[last].path_meters + (pose.translation() - last_pose.translation()).norm(), nullptr});
+                    nodes_[last].path_meters + (pose.translation() - last_pose.translation()).norm(), nullptr, Rigid2{},
+                    Eigen::Matrix3d::Zero()});
   if (!options_.use_odometry && options_.graph.point_to_line_without_odometry) nodes_.back().surface = surface_of_scan();
   scan_bytes_ += sizeof(LaserScan) + scan.range_meters.size() * sizeof(float) * 2;
   statistics_.map_megabytes = scan_bytes_ / (1024.0 * 1024.0);
@@ -299,6 +300,8 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
                                     std::max(DegreesToRadians(0.1), m.stt * turn + m.srt * moved));
   }
   graph_.AddEdge(edge);
+  nodes_.back().previous_from_this = edge.from_to;
+  nodes_.back().covariance_from_previous = edge.information.inverse();
   if (odom_from_robot) odometry_at_node_ = *odom_from_robot;
   latest_node_from_robot_ = Rigid2{};
   ++statistics_.processed;
@@ -360,6 +363,18 @@ void GraphSlam::TryLoopClosure(int node, const PreparedScan& prepared) {
                                        refined.pose.theta_radians, g.loop_sigma_meters, g.loop_sigma_radians,
                                        g.weakest_sigma_meters);
   edge.robust_scale = g.loop_robust_scale;
+  // Where the graph has the reading and where the match puts it must be within what the
+  // trajectory since could have drifted: a room like another, a few metres off, fits as well.
+  if (g.loop_max_squared_mahalanobis > 0.0) {
+    const Rigid2 by_graph = poses[nearest].inverse() * here;
+    const Rigid2 off = by_graph.inverse() * edge.from_to;
+    const Eigen::Vector3d d(off.x_meters, off.y_meters, off.theta_radians);
+    const Eigen::Matrix3d spread = ChainCovariance(nearest, node) + edge.information.inverse();
+    if (d.dot(spread.ldlt().solve(d)) > g.loop_max_squared_mahalanobis) {
+      ++statistics_.loop_inconsistent;
+      return;
+    }
+  }
   // A closure is taken only once a second one, a few readings on, agrees with it: the two
   // matched poses must stand to each other as the front end says the two readings do (it is
   // right over a few metres). A false match — a corridor a metre off, a room like another —
@@ -383,6 +398,20 @@ void GraphSlam::TryLoopClosure(int node, const PreparedScan& prepared) {
   statistics_.loop_closures += first_pending ? 2 : 1;
   pending_closure_ = PendingClosure{edge, here, refined.pose, true};
   ++closures_since_optimization_;
+}
+
+Eigen::Matrix3d GraphSlam::ChainCovariance(int from, int to) const {
+  // Composing T' = T * Z with right perturbations: the older uncertainty is seen through
+  // Ad(Z^-1), the step's own adds.
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (int k = from + 1; k <= to; ++k) {
+    const Rigid2 back = nodes_[k].previous_from_this.inverse();
+    const double c = std::cos(back.theta_radians), s = std::sin(back.theta_radians);
+    Eigen::Matrix3d adjoint;
+    adjoint << c, -s, back.y_meters, s, c, -back.x_meters, 0.0, 0.0, 1.0;
+    covariance = adjoint * covariance * adjoint.transpose() + nodes_[k].covariance_from_previous;
+  }
+  return covariance;
 }
 
 void GraphSlam::OptimizeGraph() {

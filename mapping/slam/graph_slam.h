@@ -37,6 +37,7 @@ struct GraphSlamStatistics {
   int beyond_limits = 0;
   int loop_searches = 0;       // older neighbourhoods searched for the new scan
   int loop_closures = 0;       // searches that became an edge (confirmed by the next)
+  int loop_inconsistent = 0;   // matches refused: farther from the estimate than its uncertainty allows
   int optimizations = 0;
   double map_megabytes = 0.0;  // the scans kept for drawing and loop closure
 };
@@ -70,7 +71,14 @@ class GraphSlam {
     std::shared_ptr<const LaserScan> scan;
     double path_meters = 0.0;  // distance travelled from the first node, along the estimate
     std::shared_ptr<const SurfacePoints> surface;  // without odometry, for the point-to-line front end
+    // The front end's edge from the reading before: its measurement and covariance (in this
+    // node's frame, as PoseGraph's error).
+    Rigid2 previous_from_this;
+    Eigen::Matrix3d covariance_from_previous = Eigen::Matrix3d::Zero();
   };
+  // The covariance of reading `to` seen from reading `from` (older) accumulated along the front
+  // end's edges between them, in `to`'s frame: what the trajectory alone knows of the two.
+  Eigen::Matrix3d ChainCovariance(int from, int to) const;
   // Without odometry: the motion since `latest` in `dt` had the robot kept the speed of its
   // last tracked scans (none known: the last nodes' speed).
   Rigid2 TrackedSpeed(double dt) const;

@@ -86,6 +86,9 @@ Status GraphSlamOptions::Validate() const {
   if (loop_confirm_within_nodes < 0 || !(loop_confirm_meters >= 0.0) || !(loop_confirm_radians >= 0.0)) {
     return Status::Error("slam.graph.loop_confirm_*: within >= 0 readings (0: no confirmation), meters and radians >= 0");
   }
+  if (!(loop_max_squared_mahalanobis >= 0.0)) {
+    return Status::Error("slam.graph.loop_max_squared_mahalanobis: must be >= 0 (0: no check)");
+  }
   if (optimize_every_nodes < 1) return Status::Error("slam.graph.optimize_every_nodes: must be >= 1");
   if (loop_every_nodes < 1) return Status::Error("slam.graph.loop_every_nodes: must be >= 1");
   if (loop_min_node_gap < 1) return Status::Error("slam.graph.loop_min_node_gap: must be >= 1");

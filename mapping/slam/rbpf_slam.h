@@ -85,6 +85,13 @@ struct GraphSlamOptions {
   int loop_confirm_within_nodes = 8;
   double loop_confirm_meters = 0.15;
   double loop_confirm_radians = DegreesToRadians(3.0);
+  // ... and where the match puts the reading must be where the graph could have it: the
+  // squared Mahalanobis distance between the two, under the front end's uncertainty accumulated
+  // along the trajectory since the older reading plus the closure's own, at most this (3
+  // degrees of freedom: 16.3 is 1 in 1000). A room like another a few metres off fits as well
+  // as the right one, and its confirmation repeats; only the distance tells them apart.
+  // 0: no such check.
+  double loop_max_squared_mahalanobis = 25.0;
   // What one closure is worth, and its Cauchy scale in standard deviations: a closure that
   // disagrees with the rest by more is outvoted instead of folding the map.
   double loop_sigma_meters = 0.05;
