@@ -41,6 +41,7 @@ richmap_test(mapping_tests
 
 richmap_test(slam_simulation_tests
   SOURCES mapping/slam/slam_simulation_test.cpp mapping/slam/graph_slam_simulation_test.cpp
+          mapping/slam/loop_wall_simulation_test.cpp
           mapping/fusion/beam_projector_test.cpp
           mapping/fusion/rich_map_simulation_test.cpp
           mapping/detection/object_detector_test.cpp

@@ -1,0 +1,102 @@
+// Integration: the simulated warehouse as `serve --sim warehouse` maps it (the particle filter
+// with its defaults, laser and odometry), scored on the occupancy where its hall loop closes.
+
+#include <algorithm>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "drivers/simulator/simulator.h"
+#include "mapping/evaluation/trajectory_metrics.h"
+#include "mapping/slam/rbpf_slam.h"
+#include "runtime/thread_pool.h"
+#include "tests/support/estimate_recorder.h"
+
+namespace richmap {
+namespace {
+
+struct WallSpan {
+  Eigen::Vector2d from, to;  // world frame; the wall's straight stretch, clear of its ends
+};
+
+// How thick the map draws a wall at a point: the spread of occupied cells met walking across
+// it (within 0.4 m either side), plus a cell. A wall drawn once at 5 cm cells is 0.05-0.10 m;
+// one drawn twice from a loop closed off by 0.15 m is 0.2 m or more.
+std::optional<double> ThicknessAcross(const OccupancyGrid& grid, const Rigid2& map_from_world, const Eigen::Vector2d& point,
+                                      const Eigen::Vector2d& normal, double resolution_meters) {
+  double lowest = 1e9, highest = -1e9;
+  for (double offset = -0.4; offset <= 0.4 + 1e-9; offset += 0.25 * resolution_meters) {
+    const Eigen::Vector2i cell = grid.CellOf(map_from_world * (point + offset * normal));
+    const OccupancyCell& c = grid.Get(cell);
+    if (!c.known() || c.occupancy() < 0.5f) continue;
+    lowest = std::min(lowest, offset);
+    highest = std::max(highest, offset);
+  }
+  if (highest < lowest) return std::nullopt;
+  return highest - lowest + resolution_meters;
+}
+
+TEST_CASE("After the warehouse's hall loop closes, the walls seen before and after it are single lines",
+          "[mapping][slam][integration]") {
+  sim::SimulatorOptions sim_options;
+  sim_options.thermal.enabled = sim_options.camera.enabled = false;
+  sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), sim_options, 1);
+  const SlamOptions options;  // serve's defaults
+  REQUIRE(options.Validate().ok());
+  ThreadPool pool(2);
+  RbpfSlam slam(options, [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); });
+  testing::EstimateRecorder recorder;
+  // The tour leaves the corridor at 9 s, rounds the hall and comes back into the corridor at
+  // 102 s, seeing again the corridor and the hall's south wall it saw first.
+  while (simulator.now_seconds() < 110.0) {
+    for (const auto& m : simulator.Step()) {
+      const auto* scan = std::get_if<LaserScan>(&m);
+      if (scan == nullptr) continue;
+      REQUIRE(slam.AddScan(*scan, scan->odom_from_robot).ok());
+      recorder.Record(scan->stamp_seconds, simulator.true_pose(), slam);
+    }
+  }
+  const AbsoluteResult absolute = recorder.Absolute(slam);
+  const Rigid2 map_from_world = absolute.truth_from_estimate.inverse();
+  const OccupancyGrid& grid = slam.particle(slam.best_particle()).grid;
+
+  // The corridor's two sides (y = 0: the hall's south wall, seen from the corridor and from the
+  // hall; y = -2: the offices' north walls), between doors, clear of corners, of the partitions
+  // that meet them and of the extinguisher hung at x = 9.
+  const std::vector<WallSpan> spans = {
+      {{0.3, 0.0}, {3.7, 0.0}},    {{5.5, 0.0}, {8.6, 0.0}},    {{9.4, 0.0}, {13.7, 0.0}},   {{15.5, 0.0}, {19.7, 0.0}},
+      {{0.3, -2.0}, {1.7, -2.0}},  {{3.3, -2.0}, {4.7, -2.0}},  {{5.3, -2.0}, {6.7, -2.0}},  {{8.3, -2.0}, {9.7, -2.0}},
+      {{10.3, -2.0}, {11.7, -2.0}}, {{13.3, -2.0}, {14.7, -2.0}}, {{15.3, -2.0}, {16.7, -2.0}}, {{18.3, -2.0}, {19.7, -2.0}},
+  };
+  std::vector<double> thickness;
+  int unseen = 0;
+  for (const WallSpan& span : spans) {
+    const Eigen::Vector2d along = (span.to - span.from).normalized();
+    const Eigen::Vector2d normal(-along.y(), along.x());
+    const double length = (span.to - span.from).norm();
+    for (double s = 0.0; s <= length + 1e-9; s += 0.25) {
+      const std::optional<double> t =
+          ThicknessAcross(grid, map_from_world, span.from + s * along, normal, options.resolution_meters);
+      if (t) {
+        thickness.push_back(*t);
+      } else {
+        ++unseen;
+      }
+    }
+  }
+  std::sort(thickness.begin(), thickness.end());
+  // Cells along a wall that beams only graze are crossed more often than hit: not occupied.
+  REQUIRE(thickness.size() >= 60);
+  const double median = thickness[thickness.size() / 2];
+  const double p95 = thickness[thickness.size() * 95 / 100];
+  INFO("ATE RMSE " << absolute.rmse_meters << " m; " << thickness.size() << " cross-sections (" << unseen
+                   << " unseen): median " << median << " m, 95th percentile " << p95 << " m, thickest "
+                   << thickness.back() << " m");
+  CHECK(median <= 0.10);  // measured 0.088 m
+  CHECK(p95 <= 0.15);     // measured 0.138 m: two cells
+}
+
+}  // namespace
+}  // namespace richmap
