@@ -13,9 +13,9 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "cli/image_files.h"
 #include "cli/calibrate_io.h"
 #include "cli/commands.h"
 #include "cli/detection_data.h"
@@ -64,7 +64,9 @@ StatusOr<std::vector<std::string>> ListCalibrationImages(const std::string& patt
 }
 
 StatusOr<cv::Mat> ReadCalibrationImage(const std::string& path) {
-  cv::Mat image = cv::imread(path, cv::IMREAD_UNCHANGED);
+  StatusOr<cv::Mat> read = ReadImageFile(path, cv::IMREAD_UNCHANGED);
+  if (!read.ok()) return read.status();
+  cv::Mat image = std::move(read).value();
   if (image.empty()) return Status::Error(path + ": not an image OpenCV can read");
   if (image.depth() != CV_8U && image.depth() != CV_16U) return Status::Error(path + ": pixels must be 8- or 16-bit");
   if (image.channels() == 4) cv::cvtColor(image, image, cv::COLOR_BGRA2BGR);
@@ -219,10 +221,10 @@ void WriteIntrinsicsReport(const std::string& dir, const CalibrationImages& inpu
       }
     }
     cv::putText(canvas, caption, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
-    cv::imwrite(dir + "/" + ReportStem(input.names[p]) + ".report.png", canvas);
+    WriteReportImage(dir + "/" + ReportStem(input.names[p]) + ".report.png", canvas);
   }
   cv::putText(coverage, "corners used, all views", {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-  cv::imwrite(dir + "/coverage.png", coverage);
+  WriteReportImage(dir + "/coverage.png", coverage);
 }
 
 int RunIntrinsics(const std::vector<std::string>& args) {
@@ -314,7 +316,7 @@ int RunIntrinsics(const std::vector<std::string>& args) {
       std::filesystem::create_directories(flags.GetString("report"));
       for (std::size_t i = 0; i < input->images.size(); ++i) {
         StatusOr<calibration::PreparedImage> seen = calibration::PrepareForCorners(input->images[i], prepare);
-        if (seen.ok()) cv::imwrite(flags.GetString("report") + "/" + ReportStem(input->names[i]) + ".not-found.png", seen->grey);
+        if (seen.ok()) WriteReportImage(flags.GetString("report") + "/" + ReportStem(input->names[i]) + ".not-found.png", seen->grey);
       }
     }
     return fail("no " + flags.GetString("board") + " board found in any of the " + std::to_string(input->images.size()) +

@@ -8,9 +8,9 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "cli/image_files.h"
 #include "cli/calibrate_io.h"
 #include "cli/file_text.h"
 #include "cli/flags.h"
@@ -132,7 +132,7 @@ void WriteReport(const std::string& dir, const Attempt& attempt, const Calibrati
     const std::string caption = attempt.views[v].name + ": laser-to-plane RMS " +
                                 std::to_string(100 * result.view_plane_rms_meters[v]).substr(0, 4) + " cm";
     cv::putText(canvas, caption, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 255, 255), 1, cv::LINE_AA);
-    cv::imwrite(dir + "/" + ReportStem(input.names[attempt.view_index[v]]) + ".laser.png", canvas);
+    WriteReportImage(dir + "/" + ReportStem(input.names[attempt.view_index[v]]) + ".laser.png", canvas);
   }
 }
 

@@ -9,9 +9,9 @@
 #include <optional>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "cli/image_files.h"
 #include "cli/commands.h"
 #include "cli/detection_data.h"
 #include "cli/file_text.h"
@@ -104,7 +104,7 @@ void PlotCurve(const std::vector<std::pair<double, double>>& fpr_tpr, const std:
   cv::putText(plot, "0", at(0, 0) + cv::Point(-14, 14), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
   cv::putText(plot, "1", at(1, 0) + cv::Point(-4, 16), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
   cv::putText(plot, "1", at(0, 1) + cv::Point(-14, 4), cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0));
-  cv::imwrite(path, plot);
+  WriteReportImage(path, plot);
 }
 
 }  // namespace
@@ -263,12 +263,13 @@ int RunDetect(const std::vector<std::string>& args) {
     fs::create_directories(out_dir, error);
     if (error) return fail(out_dir.string() + ": cannot create: " + error.message());
     for (const ScoredImage& s : scored) {
-      cv::Mat image = cv::imread(s.name, cv::IMREAD_COLOR);
-      if (image.empty()) continue;
+      StatusOr<cv::Mat> read = ReadImageFile(s.name, cv::IMREAD_COLOR);
+      if (!read.ok() || read->empty()) continue;
+      cv::Mat image = std::move(read).value();
       for (const cv::Rect2d& t : s.truth) cv::rectangle(image, cv::Rect(t), cv::Scalar(0, 200, 0), 3);
       for (const cv::Rect2d& d : s.detections) cv::rectangle(image, cv::Rect(d), cv::Scalar(0, 0, 255), 3);
       const fs::path name = out_dir / (std::string(s.positive ? "pos-" : "neg-") + fs::path(s.name).stem().string() + ".jpg");
-      cv::imwrite(name.string(), image);
+      WriteReportImage(name.string(), image);
     }
   }
   const std::string text = report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);

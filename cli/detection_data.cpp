@@ -1,10 +1,10 @@
+#include "cli/image_files.h"
 #include "cli/detection_data.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <system_error>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "cli/file_text.h"
 
@@ -35,12 +35,9 @@ namespace {
 
 StatusOr<LabelledImage> ReadImage(const std::string& path, int max_side_pixels, CascadeChannel channel,
     std::optional<CascadeChannel> second_channel) {
-  cv::Mat image;
-  try {
-    image = cv::imread(path, cv::IMREAD_COLOR);
-  } catch (const cv::Exception& e) {
-    return Status::Error(path + ": cannot read the image: " + e.what());
-  }
+  StatusOr<cv::Mat> read = ReadImageFile(path, cv::IMREAD_COLOR);
+  if (!read.ok()) return read.status();
+  cv::Mat image = std::move(read).value();
   if (image.empty()) return Status::Error(path + ": not a readable image (missing, truncated or not an image)");
   LabelledImage labelled;
   labelled.path = path;
