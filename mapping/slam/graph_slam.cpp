@@ -292,12 +292,31 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
                                   options_.graph.weakest_sigma_meters)
               : Information(0.2, DegreesToRadians(5.0));
   // The match may barely hold the robot along a corridor; the wheels still say how far it
-  // went. Their word, with the motion model's spread for this increment, adds to the match's.
+  // went, with the motion model's spread for this increment. Their information is added to
+  // the match's. Where the match barely knows a direction (its weakest sigma at least
+  // `fuse_odometry_above_match_sigma_meters`), the edge and the reading's pose also take the
+  // wheels' increment: the two fused, each direction weighted by what each knows of it. Adding
+  // the wheels' information at the match's pose alone would claim the match's guess along a
+  // corridor as firmly as the wheels know the distance: on Intel a metre driven down a
+  // corridor was matched 0.5 m short and held there. Where the match holds every direction it
+  // is kept as it is: it is anchored on the local map, so its errors do not add up step by
+  // step as the wheels' do, and fusing there too drifts the map like the wheels (docs/slam-graph.md).
   if (options_.use_odometry) {
     const MotionModelOptions& m = options_.motion;
     const double turn = std::abs(increment.theta_radians);
-    edge.information += Information(std::max(0.005, m.srr * moved + m.str * turn),
-                                    std::max(DegreesToRadians(0.1), m.stt * turn + m.srt * moved));
+    const Eigen::Matrix3d wheels = Information(std::max(0.005, m.srr * moved + m.str * turn),
+                                               std::max(DegreesToRadians(0.1), m.stt * turn + m.srt * moved));
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> held(edge.information.topLeftCorner<2, 2>());
+    const double weakest_match_sigma = 1.0 / std::sqrt(std::max(1e-12, held.eigenvalues()(0)));
+    if (trusted && weakest_match_sigma >= options_.graph.fuse_odometry_above_match_sigma_meters) {
+      const Rigid2 wheels_off = edge.from_to.inverse() * increment;  // in the error frame of PoseGraph
+      const Eigen::Vector3d off(wheels_off.x_meters, wheels_off.y_meters, wheels_off.theta_radians);
+      const Eigen::Vector3d fused = (edge.information + wheels).ldlt().solve(wheels * off);
+      edge.from_to = edge.from_to * Rigid2{fused.x(), fused.y(), fused.z()};
+      graph_.SetPose(node, last_pose * edge.from_to);
+      nodes_.back().path_meters = nodes_[last].path_meters + edge.from_to.translation().norm();
+    }
+    edge.information += wheels;
   }
   graph_.AddEdge(edge);
   nodes_.back().previous_from_this = edge.from_to;

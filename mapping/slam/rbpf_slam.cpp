@@ -86,6 +86,9 @@ Status GraphSlamOptions::Validate() const {
   if (loop_confirm_within_nodes < 0 || !(loop_confirm_meters >= 0.0) || !(loop_confirm_radians >= 0.0)) {
     return Status::Error("slam.graph.loop_confirm_*: within >= 0 readings (0: no confirmation), meters and radians >= 0");
   }
+  if (!(fuse_odometry_above_match_sigma_meters > 0.0)) {
+    return Status::Error("slam.graph.fuse_odometry_above_match_sigma_meters: must be > 0 (above weakest_sigma_meters: never)");
+  }
   if (!(loop_max_squared_mahalanobis >= 0.0)) {
     return Status::Error("slam.graph.loop_max_squared_mahalanobis: must be >= 0 (0: no check)");
   }

@@ -60,6 +60,13 @@ struct GraphSlamOptions {
   double front_window_per_radian = 0.3;
   double front_angular_window_per_meter = 0.35;  // 1.75 sigma of the motion model's default srt (0.2 rad/m)
   double front_max_angular_window_radians = DegreesToRadians(30.0);
+  // With odometry: where the front-end match knows a direction no better than this (its
+  // weakest sigma, down a corridor), the reading's pose and edge fuse it with the wheels'
+  // increment, each weighted by its information. Half the weakest sigma an edge may have:
+  // the courtyard's worst ATE over sim seeds 1-9 0.15 m (0.30 m never fusing, 0.29 m always;
+  // over seeds 6-9, 0.22 m at 0.12 and 0.17 m at 0.18); CSAIL and Intel gain 5 % and 3 %.
+  // Above weakest_sigma_meters: never.
+  double fuse_odometry_above_match_sigma_meters = 0.15;
   int front_candidates = 1;  // the search's best this many distinct poses are hill-climbed
   double front_candidate_separation_meters = 0.1;
   double front_candidate_separation_radians = DegreesToRadians(2.0);
