@@ -59,9 +59,12 @@ CorrelativeMatcherOptions LoopMatcherOptions(const SlamOptions& o) {
 
 }  // namespace
 
-GraphSlam::GraphSlam(const SlamOptions& options, ParallelFor parallel)
+GraphSlam::GraphSlam(const SlamOptions& options, ParallelFor parallel, BackgroundRunner background, bool keep_live_map)
     : options_(options),
       parallel_(std::move(parallel)),
+      background_(std::move(background)),
+      keep_live_map_(keep_live_map),
+      live_grid_(options.resolution_meters),
       matcher_([&] {
         ScanMatcherOptions m = options.matcher;
         m.max_usable_range_meters = options.max_usable_range_meters;
@@ -123,7 +126,9 @@ void GraphSlam::RebuildLocalMap() {
   for (int i = local_map_first_; i < count; ++i) InsertIntoLocalMap(i);
 }
 
-StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot) {
+StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot,
+                                  const NodeReadings& readings) {
+  PollOptimization();
   if (Status s = CheckScanInput(options_, scan, odom_from_robot); !s.ok()) {
     ++statistics_.rejected;
     return s;
@@ -147,6 +152,10 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
     odometry_restarted_ = false;
     latest_node_from_robot_ = Rigid2{};
     RebuildLocalMap();
+    if (keep_live_map_) {
+      readings_.push_back(readings);
+      AppendLiveNode(0);
+    }
     ++statistics_.processed;
     return true;
   }
@@ -324,16 +333,48 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   if (odom_from_robot) odometry_at_node_ = *odom_from_robot;
   latest_node_from_robot_ = Rigid2{};
   ++statistics_.processed;
+  if (keep_live_map_) {
+    readings_.push_back(readings);
+    AppendLiveNode(node);
+  }
 
   if (node % options_.graph.loop_every_nodes == 0) TryLoopClosure(node, prepared);
-  if (closures_since_optimization_ > 0 && node - last_optimized_node_ >= options_.graph.optimize_every_nodes) {
-    OptimizeGraph();
-  } else if (node - local_map_first_ >= 2 * options_.graph.local_map_nodes) {
-    RebuildLocalMap();
-  } else {
-    InsertIntoLocalMap(node);
+  const bool rebuilt = closures_since_optimization_ > 0 && node - last_optimized_node_ >= options_.graph.optimize_every_nodes &&
+                       OptimizeGraph();
+  if (!rebuilt) {
+    if (node - local_map_first_ >= 2 * options_.graph.local_map_nodes) {
+      RebuildLocalMap();
+    } else {
+      InsertIntoLocalMap(node);
+    }
   }
   return true;
+}
+
+void GraphSlam::AppendLiveNode(int node) {
+  InsertScan(*nodes_[node].scan, graph_.poses()[node], insertion_, &live_grid_);
+  auto n = std::make_shared<TrajectoryNode>();
+  n->index = node;
+  n->stamp_seconds = nodes_[node].stamp_seconds;
+  n->pose = graph_.poses()[node];
+  n->scan = nodes_[node].scan;
+  n->readings = readings_[node];
+  n->parent = newest_node_;
+  newest_node_ = std::move(n);
+}
+
+void GraphSlam::RebuildLiveNodes() {
+  newest_node_.reset();
+  for (int i = 0; i < static_cast<int>(nodes_.size()); ++i) {
+    auto n = std::make_shared<TrajectoryNode>();
+    n->index = i;
+    n->stamp_seconds = nodes_[i].stamp_seconds;
+    n->pose = graph_.poses()[i];
+    n->scan = nodes_[i].scan;
+    n->readings = readings_[i];
+    n->parent = newest_node_;
+    newest_node_ = std::move(n);
+  }
 }
 
 void GraphSlam::TryLoopClosure(int node, const PreparedScan& prepared) {
@@ -433,22 +474,70 @@ Eigen::Matrix3d GraphSlam::ChainCovariance(int from, int to) const {
   return covariance;
 }
 
-void GraphSlam::OptimizeGraph() {
-  const int last = static_cast<int>(nodes_.size()) - 1;
-  const Rigid2 last_before = graph_.poses()[last];
-  graph_.Optimize();
-  // The scans tracked since the last node move with it: their speed is unchanged.
-  const Rigid2 correction = graph_.poses()[last] * last_before.inverse();
+void GraphSlam::Optimization::Run() {
+  graph.Optimize();
+  for (std::size_t i = 0; i < scans.size(); ++i) InsertScan(*scans[i], graph.poses()[i], insertion, &grid);
+  done.store(true, std::memory_order_release);
+}
+
+bool GraphSlam::OptimizeGraph() {
+  if (in_flight_) return false;  // one at a time: the closures since wait for the next
+  auto job = std::make_shared<Optimization>();
+  job->graph = graph_;
+  if (keep_live_map_) {
+    job->grid = OccupancyGrid(options_.resolution_meters);
+    job->insertion = insertion_;
+    for (const Node& n : nodes_) job->scans.push_back(n.scan);
+  }
+  last_optimized_node_ = static_cast<int>(nodes_.size()) - 1;
+  closures_since_optimization_ = 0;
+  if (!background_) {
+    job->Run();
+    ApplyOptimization(*job);
+    return true;
+  }
+  in_flight_ = job;
+  background_([job] { job->Run(); });
+  return false;
+}
+
+void GraphSlam::PollOptimization() {
+  if (!in_flight_ || !in_flight_->done.load(std::memory_order_acquire)) return;
+  const std::shared_ptr<Optimization> landed = std::move(in_flight_);
+  in_flight_.reset();
+  ApplyOptimization(*landed);
+}
+
+void GraphSlam::ApplyOptimization(const Optimization& optimized) {
+  const int optimized_nodes = optimized.graph.node_count();
+  const int count = static_cast<int>(nodes_.size());
+  // Readings added while it ran move with the newest node it optimised: their motion since is
+  // the front end's, unchanged; so do the scans tracked since the last node.
+  const Rigid2 correction = optimized.graph.poses()[optimized_nodes - 1] * graph_.poses()[optimized_nodes - 1].inverse();
+  for (int i = 0; i < optimized_nodes; ++i) graph_.SetPose(i, optimized.graph.poses()[i]);
+  for (int i = optimized_nodes; i < count; ++i) graph_.SetPose(i, correction * graph_.poses()[i]);
   for (auto& [stamp, pose] : tracked_) pose = correction * pose;
   keyframe_pose_ = correction * keyframe_pose_;
   ++statistics_.optimizations;
-  last_optimized_node_ = static_cast<int>(nodes_.size()) - 1;
-  closures_since_optimization_ = 0;
   RebuildLocalMap();
+  if (keep_live_map_) {
+    live_grid_ = optimized.grid;
+    for (int i = optimized_nodes; i < count; ++i) InsertScan(*nodes_[i].scan, graph_.poses()[i], insertion_, &live_grid_);
+    RebuildLiveNodes();
+  }
 }
 
 void GraphSlam::Finish() {
-  if (closures_since_optimization_ > 0) OptimizeGraph();
+  // A running optimisation is superseded by this one, of everything (it ends on its own
+  // copies); the result is the same as if none had run in the background.
+  const bool was_running = in_flight_ != nullptr;
+  in_flight_.reset();
+  if (closures_since_optimization_ > 0 || was_running) {
+    BackgroundRunner background = std::move(background_);
+    background_ = {};
+    OptimizeGraph();
+    background_ = std::move(background);
+  }
 }
 
 OccupancyGrid GraphSlam::Map() const {

@@ -12,9 +12,13 @@
 //   since (drift grows with it), then hill-climbed. A match that fits well enough becomes an
 //   edge with a Cauchy loss, and the pose graph is optimised (PoseGraph).
 //   The map is drawn from the corrected poses (Map()).
-// Pure: no threads of its own; the correlative search runs through the caller's ParallelFor.
+// Pure: no threads of its own; the correlative search runs through the caller's ParallelFor,
+// and an optimisation through the caller's BackgroundRunner (live: on a thread of its own, so
+// the front end never waits for it; its result is taken in by the next AddScan).
 
+#include <atomic>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -42,14 +46,22 @@ struct GraphSlamStatistics {
   double map_megabytes = 0.0;  // the scans kept for drawing and loop closure
 };
 
+// Runs `job` once, now or later, on any thread (the job touches nothing but its own copies).
+using BackgroundRunner = std::function<void(std::function<void()> job)>;
+
 class GraphSlam {
  public:
   // `options` (the shared SLAM options; `graph` holds this back end's own) must have passed
-  // Validate().
-  explicit GraphSlam(const SlamOptions& options, ParallelFor parallel = SequentialFor);
+  // Validate(). `background` empty: optimisations run inside AddScan, and a run is repeatable
+  // to the bit. `keep_live_map`: keep the occupancy grid and the trajectory's nodes (with their
+  // readings) up to date as readings come and optimisations land (grid(), newest_node()); for
+  // the live map, not needed offline.
+  explicit GraphSlam(const SlamOptions& options, ParallelFor parallel = SequentialFor, BackgroundRunner background = {},
+                     bool keep_live_map = false);
 
   // As RbpfSlam::AddScan.
-  StatusOr<bool> AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot);
+  StatusOr<bool> AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot,
+                         const NodeReadings& readings = {});
   void RestartOdometry() { odometry_restarted_ = true; }
 
   const GraphSlamStatistics& statistics() const { return statistics_; }
@@ -58,8 +70,15 @@ class GraphSlam {
   int last_processed_node_index() const { return static_cast<int>(nodes_.size()) - 1; }
   const Rigid2& odometry_at_last_processed_node() const { return odometry_at_node_; }
 
-  // Closes what loops the last readings still can and optimises once more.
+  // Closes what loops the last readings still can and optimises once more, here and now.
   void Finish();
+  // With keep_live_map: the map of every reading at its pose (corrected as optimisations land),
+  // and the newest node of the trajectory, whose chain of parents holds every reading's pose,
+  // scan and readings. After an optimisation lands the chain is new from its first node, so
+  // what follows it (the rich layers) is drawn again from the corrected poses.
+  const OccupancyGrid& grid() const { return live_grid_; }
+  const std::shared_ptr<const TrajectoryNode>& newest_node() const { return newest_node_; }
+  bool optimization_in_flight() const { return in_flight_ != nullptr; }
   // Poses of the processed readings, corrected, by node index.
   std::vector<Rigid2> BestTrajectory() const { return graph_.poses(); }
   // The occupancy grid drawn from every reading at its corrected pose.
@@ -88,10 +107,31 @@ class GraphSlam {
   void RebuildLocalMap();
   void InsertIntoLocalMap(int node);
   void TryLoopClosure(int node, const PreparedScan& prepared);
-  void OptimizeGraph();
+  // Optimises a copy of the graph (in the background when a runner was given) and takes its
+  // result in at once or, running, at the next PollOptimization() after it is done.
+  struct Optimization {
+    PoseGraph graph;
+    std::vector<std::shared_ptr<const LaserScan>> scans;  // to draw the grid, with keep_live_map
+    InsertionOptions insertion;
+    OccupancyGrid grid{0.05};
+    std::atomic<bool> done{false};
+    void Run();
+  };
+  // True when the result was taken in now (the local map then rebuilt).
+  bool OptimizeGraph();
+  void PollOptimization();
+  void ApplyOptimization(const Optimization& optimized);
+  void AppendLiveNode(int node);
+  void RebuildLiveNodes();
 
   SlamOptions options_;
   ParallelFor parallel_;
+  BackgroundRunner background_;
+  bool keep_live_map_ = false;
+  std::shared_ptr<Optimization> in_flight_;
+  OccupancyGrid live_grid_;
+  std::shared_ptr<const TrajectoryNode> newest_node_;
+  std::vector<NodeReadings> readings_;  // by node, with keep_live_map
   ScanMatcher matcher_;
   CorrelativeMatcher motion_matcher_;
   CorrelativeMatcher loop_matcher_;
