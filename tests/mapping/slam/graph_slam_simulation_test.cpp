@@ -1,6 +1,10 @@
 // Integration: the graph back end on the simulator's worlds, scored against ground truth.
 
+#include <algorithm>
+#include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -91,6 +95,89 @@ TEST_CASE("Graph SLAM refuses a closure onto an identical room the trajectory ca
   INFO("without it: ATE RMSE " << folded.absolute.rmse_meters << " m, " << folded.statistics.loop_closures << " closures");
   CHECK(folded.statistics.loop_closures > checked.statistics.loop_closures);
   CHECK(folded.absolute.rmse_meters > 0.5);  // measured 1.33 m, 57 closures
+}
+
+// Live, an optimisation runs on a thread of its own while readings keep coming. Here each is
+// run only 40 scans (a second) after it was handed over, as a slow thread would: the readings
+// added meanwhile must move with the optimised ones, and the live grid and trajectory must end
+// as the offline run draws them.
+TEST_CASE("Graph SLAM takes in optimisations that land late, and its live map ends as the offline one",
+          "[mapping][slam][graph][integration]") {
+  sim::SimulatorOptions sim_options;
+  sim_options.thermal.enabled = sim_options.camera.enabled = false;
+  sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), sim_options, 5);
+  SlamOptions options;
+  REQUIRE(options.Validate().ok());
+  std::vector<std::pair<int, std::function<void()>>> waiting;  // (scan it was handed over at, job)
+  int scans = 0;
+  GraphSlam slam(options, SequentialFor, [&](std::function<void()> job) { waiting.emplace_back(scans, std::move(job)); },
+                 /*keep_live_map=*/true);
+  GraphSlam offline(options);
+  testing::EstimateRecorder recorder, offline_recorder;
+  int landed_while_mapping = 0, optimizations_before = 0;
+  while (simulator.now_seconds() < 150.0) {
+    for (const auto& m : simulator.Step()) {
+      const auto* scan = std::get_if<LaserScan>(&m);
+      if (scan == nullptr) continue;
+      ++scans;
+      for (auto it = waiting.begin(); it != waiting.end();) {
+        if (scans - it->first < 40) {
+          ++it;
+          continue;
+        }
+        it->second();
+        it = waiting.erase(it);
+      }
+      REQUIRE(slam.AddScan(*scan, scan->odom_from_robot).ok());
+      REQUIRE(offline.AddScan(*scan, scan->odom_from_robot).ok());
+      recorder.Record(scan->stamp_seconds, simulator.true_pose(), slam);
+      offline_recorder.Record(scan->stamp_seconds, simulator.true_pose(), offline);
+      landed_while_mapping += slam.statistics().optimizations > optimizations_before;
+      optimizations_before = slam.statistics().optimizations;
+    }
+  }
+  for (auto& [at, job] : waiting) job();  // a job still running when the map ends finishes alone
+  slam.Finish();
+  offline.Finish();
+  const AbsoluteResult live = recorder.Absolute(slam);
+  INFO("live: ATE RMSE " << live.rmse_meters << " m, " << slam.statistics().optimizations << " optimisations, "
+                         << landed_while_mapping << " landed while mapping");
+  CHECK(landed_while_mapping >= 2);
+  CHECK(live.rmse_meters < 0.03);
+
+  // The live trajectory chain holds every reading at its final pose, and the live grid is the
+  // one drawn from those poses.
+  const std::vector<Rigid2> poses = slam.BestTrajectory();
+  int chained = 0;
+  double worst_pose_meters = 0.0;
+  for (const TrajectoryNode* n = slam.newest_node().get(); n != nullptr; n = n->parent.get(), ++chained) {
+    worst_pose_meters = std::max(worst_pose_meters, (n->pose.translation() - poses[n->index].translation()).norm());
+  }
+  CHECK(chained == static_cast<int>(poses.size()));
+  CHECK(worst_pose_meters < 1e-9);
+  const OccupancyGrid drawn = slam.Map();
+  int cells = 0, differing = 0;
+  const Eigen::Vector2i t0 = drawn.min_tile(), tiles = drawn.tile_count();
+  for (int ty = t0.y(); ty < t0.y() + tiles.y(); ++ty) {
+    for (int tx = t0.x(); tx < t0.x() + tiles.x(); ++tx) {
+      if (drawn.FindTile(tx, ty) == nullptr) continue;
+      for (int k = 0; k < OccupancyGrid::kTileSize * OccupancyGrid::kTileSize; ++k) {
+        const Eigen::Vector2i cell(tx * OccupancyGrid::kTileSize + k % OccupancyGrid::kTileSize,
+                                   ty * OccupancyGrid::kTileSize + k / OccupancyGrid::kTileSize);
+        const OccupancyCell& c = drawn.Get(cell);
+        if (!c.known()) continue;
+        ++cells;
+        const OccupancyCell& l = slam.grid().Get(cell);
+        differing += l.hits != c.hits || l.visits != c.visits;
+      }
+    }
+  }
+  CHECK(cells > 10000);
+  CHECK(differing == 0);
+  // Late optimisations change where they land, not how well: within a centimetre of offline.
+  const double offline_rmse = offline_recorder.Absolute(offline).rmse_meters;
+  INFO("offline: ATE RMSE " << offline_rmse << " m");
+  CHECK(std::abs(live.rmse_meters - offline_rmse) < 0.01);
 }
 
 }  // namespace
