@@ -6,13 +6,20 @@ namespace richmap::cli {
 
 LiveMapper::LiveMapper(const RichMapperOptions& options, std::shared_ptr<ObjectDetector> detector, bool keep_trajectory)
     : pool_(0),
+      optimizer_([this] {
+        while (std::optional<std::function<void()>> job = optimizations_.Pop()) (*job)();
+      }),
       mapper_(options, [this](int n, const std::function<void(int)>& body) { pool_.For(n, body); },
-              std::move(detector)),
+              std::move(detector), [this](std::function<void()> job) { optimizations_.Push(std::move(job)); }),
       keep_trajectory_(keep_trajectory) {
   thread_ = std::thread([this] { Run(); });
 }
 
-LiveMapper::~LiveMapper() { Finish(); }
+LiveMapper::~LiveMapper() {
+  Finish();
+  optimizations_.Close();  // a job still running ends on its own copies
+  if (optimizer_.joinable()) optimizer_.join();
+}
 
 void LiveMapper::Finish() {
   queue_.Close();
@@ -30,7 +37,7 @@ Status LiveMapper::WriteMap(const std::string& prefix, const std::string& source
 std::vector<std::pair<double, Rigid2>> LiveMapper::Trajectory() const {
   std::vector<std::pair<double, Rigid2>> out;
   if (thread_.joinable()) return out;  // still mapping: the trajectory is the mapper thread's
-  const std::vector<Rigid2> nodes = mapper_.slam().BestTrajectory();
+  const std::vector<Rigid2> nodes = mapper_.trajectory();
   for (const ScanNode& s : scan_nodes_) {
     if (s.node_index < 0 || s.node_index >= static_cast<int>(nodes.size())) continue;
     out.emplace_back(s.stamp_seconds, nodes[static_cast<std::size_t>(s.node_index)] * s.node_from_robot);
@@ -70,11 +77,11 @@ void LiveMapper::Run() {
     if (record_) record_(*message);
     const bool scan = std::holds_alternative<LaserScan>(*message);
     StatusOr<int> processed = mapper_.Add(*message);  // bad input: counted in errors(), map untouched
-    const bool changed = processed.ok() && *processed > 0;
-    if (scan && keep_trajectory_ && processed.ok() && mapper_.slam().latest_node_index() >= 0) {
+    const bool changed = mapper_.revision() != published_revision_;
+    if (scan && keep_trajectory_ && processed.ok() && mapper_.latest_node_index() >= 0) {
       const double stamp = std::get<LaserScan>(*message).stamp_seconds;
       if (scan_nodes_.empty() || scan_nodes_.back().stamp_seconds != stamp) {
-        scan_nodes_.push_back({stamp, mapper_.slam().latest_node_index(), mapper_.slam().latest_node_from_robot()});
+        scan_nodes_.push_back({stamp, mapper_.latest_node_index(), mapper_.latest_node_from_robot()});
       }
     }
     if (changed || (scan && !latest_)) Publish();
@@ -86,6 +93,7 @@ void LiveMapper::Run() {
 }
 
 void LiveMapper::Publish() {
+  published_revision_ = mapper_.revision();
   server::SnapshotPtr snapshot = server::SnapshotOf(mapper_, ++version_);
   std::lock_guard<std::mutex> lock(mutex_);
   latest_ = std::move(snapshot);

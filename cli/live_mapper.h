@@ -2,7 +2,8 @@
 // LiveMapper: the one writer of the map. Its thread takes sensor messages from a bounded
 // queue (drop-oldest, 256), feeds them to the RichMapper (SLAM, fusion, rich layers,
 // instances) and after each processed scan publishes an immutable MapSnapshot; readers take
-// the latest under a short lock.
+// the latest under a short lock. With the graph back end a second thread optimises the pose
+// graph; the corrected map is taken in, and published, with the next scan after it lands.
 
 #include <atomic>
 #include <functional>
@@ -59,6 +60,11 @@ class LiveMapper {
   void Publish();
 
   ThreadPool pool_;
+  // The graph back end's optimisations, on a thread of their own so the mapper never waits for
+  // one. GraphSlam hands over one at a time, the next only once the last has landed: the queue
+  // holds at most one and never drops.
+  BoundedQueue<std::function<void()>> optimizations_{2};
+  std::thread optimizer_;
   RichMapper mapper_;
   BoundedQueue<SensorMessage> queue_{256};
   std::thread thread_;
@@ -68,6 +74,7 @@ class LiveMapper {
   Rigid2 pose_;
   InputErrors errors_;
   std::uint64_t version_ = 0;
+  std::uint64_t published_revision_ = 0;  // the mapper's revision the latest snapshot shows
   struct ScanNode {
     double stamp_seconds;
     int node_index;

@@ -47,9 +47,16 @@ int RunMap(const std::vector<std::string>& args) {
   flags.Double("fov-degrees", 180.0, "field of view of FLASER/RLASER scans");
   flags.Bool("strict", "stop at the first malformed log line instead of skipping it");
   AddSlamConfigFlag(&flags);
+  AddBackendFlag(&flags);
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
 
   RichMapperOptions options;
+  const StatusOr<SlamBackend> backend = BackendFromFlags(flags);
+  if (!backend.ok()) {
+    std::cerr << "map: " << backend.status().message() << "\n";
+    return 2;
+  }
+  options.backend = *backend;
   StatusOr<SlamOptions> slam = SlamOptionsFromFlags(
       flags, SlamOptions{}, {"particles", "seed", "no-odometry"}, [&](const std::string& name, SlamOptions* o) {
         if (name == "particles") o->particles = static_cast<int>(flags.GetInt("particles"));
@@ -134,7 +141,7 @@ int RunMap(const std::vector<std::string>& args) {
     if (first_stamp < 0) first_stamp = stamp;
     last_stamp = std::max(last_stamp, stamp);
     if (progress && messages % 200 == 0) {
-      std::fprintf(stderr, "\r%.1f s of data, %d scans processed", stamp - first_stamp, mapper.slam().statistics().processed);
+      std::fprintf(stderr, "\r%.1f s of data, %d scans processed", stamp - first_stamp, mapper.processed());
     }
   }
   mapper.Flush();
@@ -145,7 +152,7 @@ int RunMap(const std::vector<std::string>& args) {
               << "nothing to look at; --detections ground-truth maps the boxes the log carries\n";
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (mapper.slam().statistics().processed == 0) {
+  if (mapper.processed() == 0) {
     std::cerr << "map: " << log_path << ": no scan could be mapped\n";
     return 1;
   }
@@ -157,14 +164,13 @@ int RunMap(const std::vector<std::string>& args) {
   }
   const std::size_t removed_count = mapper.removed_instances().size();
 
-  const SlamStatistics& st = mapper.slam().statistics();
   const InputErrors& errors = mapper.errors();
   const double data_seconds = std::max(0.0, last_stamp - first_stamp);
   if (errors.gate.refused_total() > 0) std::cerr << "map: refused as implausible: " << GateSummary(errors.gate) << "\n";
   std::fprintf(stderr,
                "map: %llu messages; %d scans, %d processed; refused %llu scans, %llu thermal and %llu camera frames; "
                "%zu object instances (%zu removed); %.1f s of data in %.1f s wall (%.1fx real time); peak memory %.0f MB\n",
-               static_cast<unsigned long long>(messages), st.scans, st.processed,
+               static_cast<unsigned long long>(messages), mapper.scans(), mapper.processed(),
                static_cast<unsigned long long>(errors.scans), static_cast<unsigned long long>(errors.thermal_frames),
                static_cast<unsigned long long>(errors.camera_frames), mapper.instances().size(), removed_count,
                data_seconds, wall, data_seconds / std::max(wall, 1e-9), PeakMemoryMegabytes());

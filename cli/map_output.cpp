@@ -13,7 +13,7 @@
 namespace richmap::cli {
 
 Status WriteRichMapFiles(const RichMapper& mapper, const std::string& prefix, const std::string& source) {
-  const GridImage occupancy = RenderOccupancy(mapper.best().grid, 205);
+  const GridImage occupancy = RenderOccupancy(mapper.occupancy(), 205);
   if (Status s = server::WriteOccupancyMap(occupancy, prefix); !s.ok()) return s;
   if (Status s = server::WriteRichLayers(occupancy.geometry, mapper.temperature(), mapper.objects(), prefix); !s.ok()) return s;
   const std::vector<RemovedInstance> removed(mapper.removed_instances().begin(), mapper.removed_instances().end());
@@ -28,7 +28,7 @@ Status WriteRichMapFiles(const RichMapper& mapper, const std::string& prefix, co
   if (!out) return Status::Error("cannot write " + prefix + ".instances.json");
 
   std::vector<Eigen::Vector2d> path;
-  for (const Rigid2& node : mapper.slam().BestTrajectory()) path.push_back(node.translation());
+  for (const Rigid2& node : mapper.trajectory()) path.push_back(node.translation());
   if (Status s = server::WritePathJson(path, mapper.latest_stamp_seconds(), prefix); !s.ok()) return s;
 
   // Hot zones at the console's default alert threshold, each with its mean and peak.

@@ -172,6 +172,7 @@ int RunServe(const std::vector<std::string>& args) {
   flags.String("webui", RICHMAP_WEBUI_DIR, "folder of the console's static files");
   flags.Int("particles", 30, "SLAM particles");
   AddSlamConfigFlag(&flags);
+  AddBackendFlag(&flags);
   flags.Double("tile-rate", 5.0, "map tile updates per second to each viewer (coalesced)");
   flags.Double("thermal-min", 0.0, "thermal feed palette: C at the cold end");
   flags.Double("thermal-max", 150.0, "thermal feed palette: C at the hot end");
@@ -413,6 +414,16 @@ int RunServe(const std::vector<std::string>& args) {
   }
   RichMapperOptions mapper_options;
   mapper_options.slam = slam_options;
+  const StatusOr<SlamBackend> backend = BackendFromFlags(flags);
+  if (!backend.ok()) {
+    std::cerr << "serve: " << backend.status().message() << "\n";
+    return 2;
+  }
+  mapper_options.backend = *backend;
+  if (*backend == SlamBackend::kGraph && !flags.GetString("state").empty()) {
+    std::cerr << "serve: --state needs --backend rbpf: the graph back end cannot continue a saved map yet\n";
+    return 2;
+  }
   ApplyFusion(*fusion, &mapper_options);
   if (Status s = mapper_options.Validate(); !s.ok()) {
     std::cerr << "serve: " << s.message() << "\n";

@@ -344,8 +344,7 @@ int RunSlam(const std::vector<std::string>& args) {
               "PGM + YAML (ROS map_server) and PNG.");
   flags.String("log", "", "CARMEN log (plain or .gz); required but with --print-slam-config");
   flags.Bool("no-odometry", "ignore odometry: a correlative scan-to-map search gives the motion prior");
-  flags.String("backend", "rbpf", "rbpf: the particle filter; graph: one trajectory, scan-to-map matching and loop "
-               "closures optimised as a pose graph");
+  AddBackendFlag(&flags);
   flags.Int("particles", 30, "number of particles (rbpf)");
   flags.Int("seed", 1, "random seed");
   flags.Int("threads", 0, "worker threads (0 = one per core)");
@@ -378,8 +377,9 @@ int RunSlam(const std::vector<std::string>& args) {
     std::cout << SlamConfigJson(options).dump(2) << "\n";
     return 0;
   }
-  if (flags.GetString("backend") != "rbpf" && flags.GetString("backend") != "graph") {
-    std::cerr << "slam: --backend must be rbpf or graph, not '" << flags.GetString("backend") << "'\n";
+  const StatusOr<SlamBackend> backend = BackendFromFlags(flags);
+  if (!backend.ok()) {
+    std::cerr << "slam: " << backend.status().message() << "\n";
     return 2;
   }
   if (flags.GetString("log").empty()) {
@@ -399,7 +399,7 @@ int RunSlam(const std::vector<std::string>& args) {
 
   ThreadPool pool(static_cast<int>(flags.GetInt("threads")));
   const ParallelFor parallel = [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); };
-  if (flags.GetString("backend") == "graph") {
+  if (*backend == SlamBackend::kGraph) {
     GraphSlam slam(options, parallel);
     return MapLog(slam, flags, options, &*log, pool);
   }

@@ -178,4 +178,17 @@ StatusOr<SlamOptions> SlamOptionsFromFlags(const Flags& flags, SlamOptions base,
   return base;
 }
 
+void AddBackendFlag(Flags* flags) {
+  flags->String("backend", "rbpf",
+                "rbpf: the particle filter (GMapping's algorithm); graph: one trajectory, scan-to-map matching and loop "
+                "closures optimised as a pose graph (docs/slam-graph.md)");
+}
+
+StatusOr<SlamBackend> BackendFromFlags(const Flags& flags) {
+  const std::string name = flags.GetString("backend");
+  if (name == "rbpf") return SlamBackend::kRbpf;
+  if (name == "graph") return SlamBackend::kGraph;
+  return Status::Error("--backend must be rbpf or graph, not '" + name + "'");
+}
+
 }  // namespace richmap::cli

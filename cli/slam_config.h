@@ -14,6 +14,7 @@
 
 #include "cli/flags.h"
 #include "mapping/common/status.h"
+#include "mapping/fusion/rich_mapper.h"
 #include "mapping/slam/rbpf_slam.h"
 
 namespace richmap::cli {
@@ -30,5 +31,9 @@ void AddSlamConfigFlag(Flags* flags);
 // command line beats the file). `apply(name, options)` sets one flag's value.
 StatusOr<SlamOptions> SlamOptionsFromFlags(const Flags& flags, SlamOptions base, const std::vector<std::string>& flag_names,
                                            const std::function<void(const std::string&, SlamOptions*)>& apply);
+
+// Declares --backend rbpf|graph (default: rbpf), and reads it.
+void AddBackendFlag(Flags* flags);
+StatusOr<SlamBackend> BackendFromFlags(const Flags& flags);
 
 }  // namespace richmap::cli

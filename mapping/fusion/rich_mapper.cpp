@@ -141,15 +141,20 @@ Status RichMapperOptions::Validate() const {
   return Status::Ok();
 }
 
-RichMapper::RichMapper(const RichMapperOptions& options, ParallelFor parallel, std::shared_ptr<ObjectDetector> detector)
+RichMapper::RichMapper(const RichMapperOptions& options, ParallelFor parallel, std::shared_ptr<ObjectDetector> detector,
+                       BackgroundRunner background)
     : options_(options),
       detector_(std::move(detector)),
       thermal_frames_(options.frame_tolerance_seconds),
       detection_frames_(options.frame_tolerance_seconds),
-      slam_(options.slam, std::move(parallel)),
       layers_(options.slam.resolution_meters, options.temperature, options.objects),
       tracker_(options.tracker),
       gate_(options.gate) {
+  if (options_.backend == SlamBackend::kGraph) {
+    graph_ = std::make_unique<GraphSlam>(options_.slam, std::move(parallel), std::move(background), /*keep_live_map=*/true);
+  } else {
+    rbpf_ = std::make_unique<RbpfSlam>(options_.slam, std::move(parallel));
+  }
   if (options_.thermal) {
     thermal_projector_.emplace(CameraModel(options_.thermal->intrinsics), options_.thermal->camera_from_laser,
                                options_.projection);
@@ -179,7 +184,8 @@ StatusOr<int> RichMapper::Add(const SensorMessage& message) {
     if (verdict.odometry_rebased) {
       // The odometry restarted: poses before and after share no frame.
       odometry_.clear();
-      slam_.RestartOdometry();
+      if (rbpf_) rbpf_->RestartOdometry();
+      if (graph_) graph_->RestartOdometry();
     }
     if (const auto* scan = std::get_if<LaserScan>(&message)) {
       waiting_.push_back(*scan);
@@ -201,7 +207,17 @@ StatusOr<int> RichMapper::Add(const SensorMessage& message) {
   return released;
 }
 
-int RichMapper::Flush() { return Release(/*all=*/true); }
+int RichMapper::Flush() {
+  const int released = Release(/*all=*/true);
+  if (graph_) {
+    // The closures the last readings found, optimised here and now; the layers drawn from it.
+    graph_->Finish();
+    if (graph_->newest_node()) layers_.Follow(graph_->newest_node());
+    optimizations_followed_ = graph_->statistics().optimizations;
+    ++revision_;
+  }
+  return released;
+}
 
 Status RichMapper::AddThermal(const ThermalFrame& frame) {
   if (!options_.thermal) return Status::Ok();  // no calibration: the frame cannot be placed
@@ -272,9 +288,9 @@ int RichMapper::Release(bool all) {
     if (!all && static_cast<int>(waiting_.size()) <= options_.max_waiting_scans && !Ready(waiting_.front())) break;
     const LaserScan scan = std::move(waiting_.front());
     waiting_.pop_front();
-    const int before = slam_.statistics().processed;
+    const int before = this->processed();
     Process(scan);
-    processed += slam_.statistics().processed - before;
+    processed += this->processed() - before;
   }
   return processed;
 }
@@ -313,16 +329,34 @@ void InstanceTracker::Resume(const std::vector<ObjectInstance>& instances, const
   for (const RemovedInstance& gone : removed_) next_id_ = std::max(next_id_, gone.instance.id + 1);
 }
 
+const OccupancyGrid& RichMapper::occupancy() const {
+  return rbpf_ ? rbpf_->particle(rbpf_->best_particle()).grid : graph_->grid();
+}
+
+std::shared_ptr<const TrajectoryNode> RichMapper::newest_node() const {
+  return rbpf_ ? rbpf_->particle(rbpf_->best_particle()).node : graph_->newest_node();
+}
+
+std::vector<Rigid2> RichMapper::trajectory() const { return rbpf_ ? rbpf_->BestTrajectory() : graph_->BestTrajectory(); }
+int RichMapper::scans() const { return rbpf_ ? rbpf_->statistics().scans : graph_->statistics().scans; }
+int RichMapper::processed() const { return rbpf_ ? rbpf_->statistics().processed : graph_->statistics().processed; }
+int RichMapper::latest_node_index() const { return rbpf_ ? rbpf_->latest_node_index() : graph_->latest_node_index(); }
+Rigid2 RichMapper::latest_node_from_robot() const {
+  return rbpf_ ? rbpf_->latest_node_from_robot() : graph_->latest_node_from_robot();
+}
+
 Status RichMapper::Resume(const SavedMap& saved) {
-  if (slam_.statistics().scans > 0 || !waiting_.empty()) return Status::Error("resume: the mapper has already mapped");
+  if (scans() > 0 || !waiting_.empty()) return Status::Error("resume: the mapper has already mapped");
+  if (!rbpf_) return Status::Error("resume: the graph back end cannot continue a saved map yet (the particle filter can)");
   if (saved.temperature.resolution_meters() != saved.occupancy.resolution_meters() ||
       saved.objects.resolution_meters() != saved.occupancy.resolution_meters()) {
     return Status::Error("resume: the saved layers' cells differ in size from the occupancy grid's");
   }
-  if (Status s = slam_.Resume(saved.occupancy, saved.trajectory, saved.map_from_robot, saved.scans); !s.ok()) return s;
-  layers_.Resume(saved.temperature, saved.objects, best().node);
+  if (Status s = rbpf_->Resume(saved.occupancy, saved.trajectory, saved.map_from_robot, saved.scans); !s.ok()) return s;
+  const Particle& best = rbpf_->particle(rbpf_->best_particle());
+  layers_.Resume(saved.temperature, saved.objects, best.node);
   tracker_.Resume(saved.instances, saved.removed);
-  latest_pose_ = best().pose * slam_.latest_node_from_robot();
+  latest_pose_ = best.pose * rbpf_->latest_node_from_robot();
   latest_stamp_seconds_ = saved.stamp_seconds;
   return Status::Ok();
 }
@@ -347,32 +381,39 @@ void RichMapper::Process(const LaserScan& scan) {
     errors_.last_error = At("scan", scan.sensor_name, scan.stamp_seconds) + "no odometry yet for it";
     return;
   }
-  StatusOr<bool> processed = slam_.AddScan(scan, odometry, readings);
+  StatusOr<bool> processed = rbpf_ ? rbpf_->AddScan(scan, odometry, readings) : graph_->AddScan(scan, odometry, readings);
   if (!processed.ok()) {
     ++errors_.scans;
     errors_.last_error = processed.status().message();
     return;
   }
-  latest_pose_ = best().pose * slam_.latest_node_from_robot();
+  const std::shared_ptr<const TrajectoryNode> newest = newest_node();
+  latest_pose_ = (rbpf_ ? rbpf_->particle(rbpf_->best_particle()).pose : newest->pose) * latest_node_from_robot();
   latest_stamp_seconds_ = scan.stamp_seconds;
-  if (!*processed) return;
+  const bool landed = graph_ && graph_->statistics().optimizations != optimizations_followed_;
+  if (graph_) optimizations_followed_ = graph_->statistics().optimizations;
+  if (!*processed) {
+    if (landed) {
+      layers_.Follow(newest);
+      ++revision_;
+    }
+    return;
+  }
+  ++revision_;
   // The rich layers follow the best trajectory: one node's readings while it only grows,
-  // a replay when the best particle changed.
-  const Particle& best_particle = best();
-  layers_.Follow(best_particle.node);
+  // a replay when the best particle changed or an optimisation moved the graph's readings.
+  layers_.Follow(newest);
   // Every few readings the checkpoint moves to the particles' common ancestor and what is older
   // is released: replays and memory stay bounded however long the mission.
-  if (options_.checkpoint_every_readings > 0 && slam_.statistics().processed % options_.checkpoint_every_readings == 0) {
-    const std::shared_ptr<const TrajectoryNode> ancestor = slam_.CommonAncestor();
+  if (rbpf_ && options_.checkpoint_every_readings > 0 && this->processed() % options_.checkpoint_every_readings == 0) {
+    const std::shared_ptr<const TrajectoryNode> ancestor = rbpf_->CommonAncestor();
     layers_.Advance(ancestor);
-    slam_.ReleaseReadings(ancestor);
+    rbpf_->ReleaseReadings(ancestor);
   }
   std::vector<std::pair<Eigen::Vector2d, ObjectClass>> flagged;
-  if (const auto& objects = best_particle.node->readings.objects) {
+  if (const auto& objects = newest->readings.objects) {
     for (const ObjectObservation& o : *objects) {
-      if (o.object_class != ObjectClass::kNone) {
-        flagged.emplace_back(best_particle.node->pose * o.point_in_robot.cast<double>(), o.object_class);
-      }
+      if (o.object_class != ObjectClass::kNone) flagged.emplace_back(newest->pose * o.point_in_robot.cast<double>(), o.object_class);
     }
   }
   tracker_.Update(ExtractInstances(layers_.objects(), options_.instances), flagged, scan.stamp_seconds);

@@ -26,6 +26,7 @@
 #include "mapping/fusion/rich_map.h"
 #include "mapping/sensor/input_gate.h"
 #include "mapping/sensor/sensor_source.h"
+#include "mapping/slam/graph_slam.h"
 #include "mapping/slam/rbpf_slam.h"
 
 namespace richmap {
@@ -85,9 +86,14 @@ class InstanceTracker {
   int next_id_ = 1;
 };
 
+// Which SLAM builds the map: the particle filter (GMapping's algorithm) or one trajectory
+// corrected by closing loops (GraphSlam; docs/slam-graph.md).
+enum class SlamBackend { kRbpf, kGraph };
+
 struct RichMapperOptions {
   // Every message passes the plausibility gate before anything else sees it.
   InputGateOptions gate;
+  SlamBackend backend = SlamBackend::kRbpf;
   SlamOptions slam;
   // Cameras to fuse; without one, its layer stays empty.
   std::optional<CameraCalibration> thermal;
@@ -105,7 +111,8 @@ struct RichMapperOptions {
   int max_waiting_scans = 8;
   // Every this many processed readings the rich layers' checkpoint moves to the particles'
   // common ancestor and older readings are released (0: never — memory and replay time then
-  // grow with the mission; tests compare the two).
+  // grow with the mission; tests compare the two). The graph back end has no such ancestor:
+  // an optimisation may move every reading, so it keeps them all and draws the layers again.
   int checkpoint_every_readings = 16;
   Status Validate() const;
 };
@@ -138,9 +145,10 @@ struct SavedMap {
 class RichMapper {
  public:
   // `detector` (may be null) runs on camera frames that carry no boxes of their own.
-  // `options` must have passed Validate().
+  // `options` must have passed Validate(). `background`: where the graph back end optimises
+  // (empty: in Add, as offline).
   RichMapper(const RichMapperOptions& options, ParallelFor parallel = SequentialFor,
-             std::shared_ptr<ObjectDetector> detector = nullptr);
+             std::shared_ptr<ObjectDetector> detector = nullptr, BackgroundRunner background = {});
 
   // Feeds one message. Returns the number of scans processed into the map by it (scans wait
   // for their frames, so a thermal frame may release several), or an error for bad input.
@@ -151,8 +159,25 @@ class RichMapper {
   // every particle at the saved best one.
   Status Resume(const SavedMap& saved);
 
-  const RbpfSlam& slam() const { return slam_; }
-  const Particle& best() const { return slam_.particle(slam_.best_particle()); }
+  // The back end in use: exactly one of these is not null.
+  const RbpfSlam* rbpf() const { return rbpf_.get(); }
+  const GraphSlam* graph() const { return graph_.get(); }
+  // The particle filter's, with that back end only.
+  const RbpfSlam& slam() const { return *rbpf_; }
+  const Particle& best() const { return rbpf_->particle(rbpf_->best_particle()); }
+  // Either back end's: the map, the newest trajectory node (its parents the rest, with their
+  // readings), every processed reading's pose, and how many scans came and were processed.
+  const OccupancyGrid& occupancy() const;
+  std::shared_ptr<const TrajectoryNode> newest_node() const;
+  std::vector<Rigid2> trajectory() const;
+  int scans() const;
+  int processed() const;
+  // Goes up whenever the map changes: a reading processed, or an optimisation taken in (which
+  // may land with a scan that was not processed).
+  std::uint64_t revision() const { return revision_; }
+  // The newest scan's pose against its trajectory node (for a trajectory resolved at the end).
+  int latest_node_index() const;
+  Rigid2 latest_node_from_robot() const;
   // The latest scan's pose estimate (every scan, processed or not) and its stamp.
   const Rigid2& latest_pose() const { return latest_pose_; }
   double latest_stamp_seconds() const { return latest_stamp_seconds_; }
@@ -185,13 +210,16 @@ class RichMapper {
   std::deque<Odometry> odometry_;  // the last second or so, for the odometry at a scan's stamp
   std::deque<LaserScan> waiting_;
   std::optional<LaserScan> newest_scan_;  // where the detector searches a frame (DetectAtBeams)
-  RbpfSlam slam_;
+  std::unique_ptr<RbpfSlam> rbpf_;
+  std::unique_ptr<GraphSlam> graph_;
   TrajectoryLayers layers_;
   InstanceTracker tracker_;
   InputGate gate_;
   InputErrors errors_;
   Rigid2 latest_pose_;
   double latest_stamp_seconds_ = 0.0;
+  std::uint64_t revision_ = 0;
+  int optimizations_followed_ = 0;
 };
 
 }  // namespace richmap

@@ -35,23 +35,22 @@ using SnapshotPtr = std::shared_ptr<const MapSnapshot>;
 
 // What the mapper publishes after a processed scan: the best particle's map and layers, shared.
 inline std::shared_ptr<MapSnapshot> SnapshotOf(const RichMapper& mapper, std::uint64_t version) {
-  const Particle& best = mapper.best();
   auto snapshot = std::make_shared<MapSnapshot>();
   snapshot->version = version;
   snapshot->stamp_seconds = mapper.latest_stamp_seconds();
-  snapshot->occupancy = best.grid;                // shares tiles; the mapper's next write clones them
+  snapshot->occupancy = mapper.occupancy();       // shares tiles; the mapper's next write clones them
   snapshot->temperature = mapper.temperature();  // shares tiles, like the occupancy
   snapshot->object_layer = mapper.objects();
   snapshot->objects = mapper.instances();
   snapshot->removed_objects.assign(mapper.removed_instances().begin(), mapper.removed_instances().end());
   snapshot->map_from_robot = mapper.latest_pose();
-  for (const Rigid2& node : mapper.slam().BestTrajectory()) snapshot->path_meters.push_back(node.translation());
-  snapshot->best_node = best.node;
-  const SlamStatistics& statistics = mapper.slam().statistics();
-  snapshot->scans = statistics.scans;
-  snapshot->processed = statistics.processed;
-  snapshot->particles = mapper.slam().particle_count();
-  snapshot->neff = statistics.last_neff;
+  for (const Rigid2& node : mapper.trajectory()) snapshot->path_meters.push_back(node.translation());
+  snapshot->best_node = mapper.newest_node();
+  snapshot->scans = mapper.scans();
+  snapshot->processed = mapper.processed();
+  // One trajectory, certain of itself as far as a particle count can say.
+  snapshot->particles = mapper.rbpf() ? mapper.rbpf()->particle_count() : 1;
+  snapshot->neff = mapper.rbpf() ? mapper.rbpf()->statistics().last_neff : 1.0;
   return snapshot;
 }
 
