@@ -4,6 +4,9 @@
 
 #include "cli/slam_config.h"
 
+#include <fstream>
+#include <string>
+
 #include <catch2/catch.hpp>
 
 namespace richmap::cli {
@@ -49,6 +52,14 @@ TEST_CASE("slam config: the printed defaults read back as the defaults", "[cli]"
   REQUIRE(back.ok());
   CHECK(SlamConfigJson(*back) == printed);
   CHECK(back->correlative.pyramid_depth == 3);
+}
+
+// config/slam.json is what `slam --print-slam-config` prints: every option, at its default.
+TEST_CASE("slam config: config/slam.json holds every option at its default", "[cli]") {
+  std::ifstream file(std::string(RICHMAP_SOURCE_DIR) + "/config/slam.json");
+  REQUIRE(file.good());
+  const nlohmann::json shipped = nlohmann::json::parse(file);
+  CHECK(shipped == SlamConfigJson(SlamOptions{}));
 }
 
 }  // namespace
