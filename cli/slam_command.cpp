@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <iostream>
 #include <type_traits>
 
@@ -144,8 +145,11 @@ OccupancyGrid FinalMap(const RbpfSlam& slam) { return slam.particle(slam.best_pa
 OccupancyGrid FinalMap(const GraphSlam& slam) { return slam.Map(); }
 
 // The log through one back end, then its outputs.
+// `first_pass`: only the pose at every stamp is wanted (the filter's, for rbpf+graph): it is
+// written there and no file is.
 template <typename Slam>
-int MapLog(Slam& slam, const Flags& flags, const SlamOptions& options, const carmen::LogContents* log, ThreadPool& pool) {
+int MapLog(Slam& slam, const Flags& flags, const SlamOptions& options, const carmen::LogContents* log, ThreadPool& pool,
+           std::map<double, Rigid2>* first_pass = nullptr) {
   constexpr bool kFilter = std::is_same_v<Slam, RbpfSlam>;
   std::vector<PendingPose> pending;
   std::vector<Rigid2> odometry_at_node;  // by node index (odometry mode)
@@ -257,7 +261,12 @@ int MapLog(Slam& slam, const Flags& flags, const SlamOptions& options, const car
     begin = end;
   }
   auto resolve = [&](const PendingPose& p) { return resolved[static_cast<std::size_t>(&p - pending.data())]; };
-  if (!flags.GetString("out-trajectory").empty()) {
+  if (first_pass != nullptr) {
+    for (const PendingPose& p : pending) {
+      if (p.node_index >= 0 && p.node_index < static_cast<int>(nodes.size())) (*first_pass)[p.stamp_seconds] = resolve(p);
+    }
+  }
+  if (first_pass == nullptr && !flags.GetString("out-trajectory").empty()) {
     std::ofstream out(flags.GetString("out-trajectory"));
     if (!out) {
       std::cerr << "slam: cannot write " << flags.GetString("out-trajectory") << "\n";
@@ -272,14 +281,14 @@ int MapLog(Slam& slam, const Flags& flags, const SlamOptions& options, const car
       out << line;
     }
   }
-  if (!flags.GetString("out-map").empty()) {
+  if (first_pass == nullptr && !flags.GetString("out-map").empty()) {
     const GridImage image = RenderOccupancy(final_map, 205);
     if (Status s = server::WriteOccupancyMap(image, flags.GetString("out-map")); !s.ok()) {
       std::cerr << "slam: " << s.message() << "\n";
       return 1;
     }
   }
-  if (!flags.GetString("plot").empty()) {
+  if (first_pass == nullptr && !flags.GetString("plot").empty()) {
     std::vector<StampedPose> estimate;
     for (const PendingPose& p : pending) {
       if (p.node_index >= 0 && p.node_index < static_cast<int>(nodes.size())) {
@@ -344,7 +353,7 @@ int RunSlam(const std::vector<std::string>& args) {
               "PGM + YAML (ROS map_server) and PNG.");
   flags.String("log", "", "CARMEN log (plain or .gz); required but with --print-slam-config");
   flags.Bool("no-odometry", "ignore odometry: a correlative scan-to-map search gives the motion prior");
-  AddBackendFlag(&flags);
+  AddBackendFlag(&flags, /*offer_filter_then_graph=*/true);
   flags.Int("particles", 30, "number of particles (rbpf)");
   flags.Int("seed", 1, "random seed");
   flags.Int("threads", 0, "worker threads (0 = one per core)");
@@ -377,9 +386,11 @@ int RunSlam(const std::vector<std::string>& args) {
     std::cout << SlamConfigJson(options).dump(2) << "\n";
     return 0;
   }
-  const StatusOr<SlamBackend> backend = BackendFromFlags(flags);
+  // rbpf+graph: the filter first, then the graph with the filter's trajectory as its odometry.
+  const bool filter_then_graph = flags.GetString("backend") == "rbpf+graph";
+  const StatusOr<SlamBackend> backend = filter_then_graph ? StatusOr<SlamBackend>(SlamBackend::kGraph) : BackendFromFlags(flags);
   if (!backend.ok()) {
-    std::cerr << "slam: " << backend.status().message() << "\n";
+    std::cerr << "slam: " << backend.status().message() << " (or rbpf+graph)\n";
     return 2;
   }
   if (flags.GetString("log").empty()) {
@@ -399,6 +410,33 @@ int RunSlam(const std::vector<std::string>& args) {
 
   ThreadPool pool(static_cast<int>(flags.GetInt("threads")));
   const ParallelFor parallel = [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); };
+  if (filter_then_graph) {
+    std::map<double, Rigid2> filtered;
+    {
+      RbpfSlam filter(options, parallel);
+      if (int code = MapLog(filter, flags, options, &*log, pool, &filtered); code != 0) return code;
+    }
+    // The filter's pose at each stamp stands in for the odometry; a stamp it has none for
+    // (a refused line) is left out.
+    carmen::LogContents second;
+    for (std::size_t i = 0; i < log->messages.size(); ++i) {
+      SensorMessage m = log->messages[i];
+      const auto pose = filtered.find(StampSeconds(m));
+      if (auto* odom = std::get_if<Odometry>(&m)) {
+        if (pose == filtered.end()) continue;
+        odom->odom_from_robot = pose->second;
+      } else if (auto* scan = std::get_if<LaserScan>(&m)) {
+        if (pose == filtered.end()) continue;
+        scan->odom_from_robot = pose->second;
+      }
+      second.messages.push_back(std::move(m));
+      second.line_numbers.push_back(log->line_numbers[i]);
+    }
+    SlamOptions graph_options = options;
+    graph_options.use_odometry = true;
+    GraphSlam slam(graph_options, parallel);
+    return MapLog(slam, flags, graph_options, &second, pool);
+  }
   if (*backend == SlamBackend::kGraph) {
     GraphSlam slam(options, parallel);
     return MapLog(slam, flags, options, &*log, pool);

@@ -178,10 +178,12 @@ StatusOr<SlamOptions> SlamOptionsFromFlags(const Flags& flags, SlamOptions base,
   return base;
 }
 
-void AddBackendFlag(Flags* flags) {
-  flags->String("backend", "rbpf",
-                "rbpf: the particle filter (GMapping's algorithm); graph: one trajectory, scan-to-map matching and loop "
-                "closures optimised as a pose graph (docs/slam-graph.md)");
+void AddBackendFlag(Flags* flags, bool offer_filter_then_graph) {
+  std::string help =
+      "rbpf: the particle filter (GMapping's algorithm); graph: one trajectory, scan-to-map matching and loop "
+      "closures optimised as a pose graph (docs/slam-graph.md)";
+  if (offer_filter_then_graph) help += "; rbpf+graph: the filter, then the graph with the filter's trajectory as odometry";
+  flags->String("backend", "rbpf", help);
 }
 
 StatusOr<SlamBackend> BackendFromFlags(const Flags& flags) {

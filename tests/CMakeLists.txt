@@ -119,6 +119,9 @@ add_test(NAME "richmap sim writes a log and truth"
 add_test(NAME "richmap map builds every layer and the instances from a simulated log"
   COMMAND ${CMAKE_COMMAND} -DRICHMAP=$<TARGET_FILE:richmap> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/map_cli
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/map_from_log.cmake)
+add_test(NAME "richmap slam on each back end (rbpf, graph, rbpf+graph) and map --backend graph score against the truth"
+  COMMAND ${CMAKE_COMMAND} -DRICHMAP=$<TARGET_FILE:richmap> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/slam_backends_cli
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/slam_backends.cmake)
 
 # The live laser: fake-hokuyo serving a short simulated log, serve --laser mapping it (issue: drivers).
 add_test(NAME "serve --laser scip2:// against fake-hokuyo maps a simulated log live with no odometry"

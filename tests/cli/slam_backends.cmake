@@ -1,0 +1,42 @@
+# `richmap slam` on each back end (rbpf, graph, rbpf+graph) and `richmap map --backend graph`, end
+# to end on a simulated warehouse log: each trajectory scored against the truth, an unknown back
+# end refused naming it.
+file(MAKE_DIRECTORY "${OUT}")
+execute_process(COMMAND "${RICHMAP}" sim --world warehouse --duration 40 --laser-only --seed 3
+                        --out-log "${OUT}/w.log" --out-truth "${OUT}/w.truth"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "richmap sim failed (${rc}): ${err}")
+endif()
+foreach(backend rbpf graph rbpf+graph)
+  execute_process(COMMAND "${RICHMAP}" slam --backend ${backend} --particles 8 --log "${OUT}/w.log"
+                          --out-trajectory "${OUT}/${backend}.traj"
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "richmap slam --backend ${backend} failed (${rc}): ${err}")
+  endif()
+  execute_process(COMMAND "${RICHMAP}" eval --trajectory "${OUT}/${backend}.traj" --truth "${OUT}/w.truth" --max-dt 0.001
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE json ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "richmap eval of ${backend} failed (${rc}): ${err}")
+  endif()
+  string(JSON rmse GET "${json}" absolute rmse_meters)
+  string(JSON matched GET "${json}" absolute matched)
+  message(STATUS "${backend}: ATE RMSE ${rmse} m over ${matched} poses")
+  # 40 s of the warehouse: a few centimetres for each (0.01-0.02 m measured).
+  if(matched LESS 1500 OR rmse GREATER 0.06)
+    message(FATAL_ERROR "slam --backend ${backend}: ATE RMSE ${rmse} m over ${matched} poses")
+  endif()
+endforeach()
+
+execute_process(COMMAND "${RICHMAP}" map --backend graph --log "${OUT}/w.log" --out-map "${OUT}/m"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/m.pgm")
+  message(FATAL_ERROR "richmap map --backend graph failed (${rc}): ${err}")
+endif()
+
+execute_process(COMMAND "${RICHMAP}" slam --backend particles --log "${OUT}/w.log"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--backend must be rbpf or graph, not 'particles'")
+  message(FATAL_ERROR "an unknown back end: exit ${rc}, '${err}'")
+endif()
