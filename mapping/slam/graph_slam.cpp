@@ -351,30 +351,25 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   return true;
 }
 
-void GraphSlam::AppendLiveNode(int node) {
-  InsertScan(*nodes_[node].scan, graph_.poses()[node], insertion_, &live_grid_);
+std::shared_ptr<const TrajectoryNode> GraphSlam::LiveNode(int node, std::shared_ptr<const TrajectoryNode> parent) const {
   auto n = std::make_shared<TrajectoryNode>();
   n->index = node;
   n->stamp_seconds = nodes_[node].stamp_seconds;
   n->pose = graph_.poses()[node];
   n->scan = nodes_[node].scan;
   n->readings = readings_[node];
-  n->parent = newest_node_;
-  newest_node_ = std::move(n);
+  n->parent = std::move(parent);
+  return n;
+}
+
+void GraphSlam::AppendLiveNode(int node) {
+  InsertScan(*nodes_[node].scan, graph_.poses()[node], insertion_, &live_grid_);
+  newest_node_ = LiveNode(node, newest_node_);
 }
 
 void GraphSlam::RebuildLiveNodes() {
   newest_node_.reset();
-  for (int i = 0; i < static_cast<int>(nodes_.size()); ++i) {
-    auto n = std::make_shared<TrajectoryNode>();
-    n->index = i;
-    n->stamp_seconds = nodes_[i].stamp_seconds;
-    n->pose = graph_.poses()[i];
-    n->scan = nodes_[i].scan;
-    n->readings = readings_[i];
-    n->parent = newest_node_;
-    newest_node_ = std::move(n);
-  }
+  for (int i = 0; i < static_cast<int>(nodes_.size()); ++i) newest_node_ = LiveNode(i, newest_node_);
 }
 
 void GraphSlam::TryLoopClosure(int node, const PreparedScan& prepared) {

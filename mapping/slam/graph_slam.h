@@ -121,6 +121,7 @@ class GraphSlam {
   bool OptimizeGraph();
   void PollOptimization();
   void ApplyOptimization(const Optimization& optimized);
+  std::shared_ptr<const TrajectoryNode> LiveNode(int node, std::shared_ptr<const TrajectoryNode> parent) const;
   void AppendLiveNode(int node);
   void RebuildLiveNodes();
 

@@ -12,6 +12,7 @@
 #include "mapping/evaluation/trajectory_metrics.h"
 #include "mapping/slam/graph_slam.h"
 #include "tests/support/estimate_recorder.h"
+#include "tests/support/late_runner.h"
 
 namespace richmap {
 namespace {
@@ -108,10 +109,8 @@ TEST_CASE("Graph SLAM takes in optimisations that land late, and its live map en
   sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), sim_options, 5);
   SlamOptions options;
   REQUIRE(options.Validate().ok());
-  std::vector<std::pair<int, std::function<void()>>> waiting;  // (scan it was handed over at, job)
-  int scans = 0;
-  GraphSlam slam(options, SequentialFor, [&](std::function<void()> job) { waiting.emplace_back(scans, std::move(job)); },
-                 /*keep_live_map=*/true);
+  testing::LateRunner late(40);
+  GraphSlam slam(options, SequentialFor, late.runner(), /*keep_live_map=*/true);
   GraphSlam offline(options);
   testing::EstimateRecorder recorder, offline_recorder;
   int landed_while_mapping = 0, optimizations_before = 0;
@@ -119,15 +118,7 @@ TEST_CASE("Graph SLAM takes in optimisations that land late, and its live map en
     for (const auto& m : simulator.Step()) {
       const auto* scan = std::get_if<LaserScan>(&m);
       if (scan == nullptr) continue;
-      ++scans;
-      for (auto it = waiting.begin(); it != waiting.end();) {
-        if (scans - it->first < 40) {
-          ++it;
-          continue;
-        }
-        it->second();
-        it = waiting.erase(it);
-      }
+      late.Scan();
       REQUIRE(slam.AddScan(*scan, scan->odom_from_robot).ok());
       REQUIRE(offline.AddScan(*scan, scan->odom_from_robot).ok());
       recorder.Record(scan->stamp_seconds, simulator.true_pose(), slam);
@@ -136,7 +127,7 @@ TEST_CASE("Graph SLAM takes in optimisations that land late, and its live map en
       optimizations_before = slam.statistics().optimizations;
     }
   }
-  for (auto& [at, job] : waiting) job();  // a job still running when the map ends finishes alone
+  late.RunAll();
   slam.Finish();
   offline.Finish();
   const AbsoluteResult live = recorder.Absolute(slam);

@@ -15,6 +15,7 @@
 #include "mapping/slam/rbpf_slam.h"
 #include "runtime/thread_pool.h"
 #include "tests/support/estimate_recorder.h"
+#include "tests/support/late_runner.h"
 
 namespace richmap {
 namespace {
@@ -122,27 +123,15 @@ TEST_CASE("With the graph back end, optimisations landing late, the walls seen b
   RichMapperOptions options;
   options.backend = SlamBackend::kGraph;
   REQUIRE(options.Validate().ok());
-  std::vector<std::pair<int, std::function<void()>>> waiting;  // (scan it was handed over at, job)
-  int scans = 0;
-  RichMapper mapper(options, SequentialFor, nullptr,
-                    [&](std::function<void()> job) { waiting.emplace_back(scans, std::move(job)); });
+  testing::LateRunner late(40);
+  RichMapper mapper(options, SequentialFor, nullptr, late.runner());
   testing::EstimateRecorder recorder;
   int optimizations_seen = 0, landed_while_mapping = 0;
   // On to 150 s: back in the corridor the graph closes loops onto its first readings by 130 s.
   while (simulator.now_seconds() < 150.0) {
     for (const auto& m : simulator.Step()) {
       const auto* scan = std::get_if<LaserScan>(&m);
-      if (scan != nullptr) {
-        ++scans;
-        for (auto it = waiting.begin(); it != waiting.end();) {
-          if (scans - it->first < 40) {
-            ++it;
-            continue;
-          }
-          it->second();
-          it = waiting.erase(it);
-        }
-      }
+      if (scan != nullptr) late.Scan();
       REQUIRE(mapper.Add(m).ok());
       if (scan == nullptr) continue;
       recorder.Record(scan->stamp_seconds, simulator.true_pose(), *mapper.graph());
@@ -150,7 +139,7 @@ TEST_CASE("With the graph back end, optimisations landing late, the walls seen b
       optimizations_seen = mapper.graph()->statistics().optimizations;
     }
   }
-  for (auto& [at, job] : waiting) job();
+  late.RunAll();
   mapper.Flush();
   const AbsoluteResult absolute = recorder.Absolute(*mapper.graph());
   const Thickness t = CorridorWallThickness(mapper.occupancy(), absolute.truth_from_estimate.inverse());
