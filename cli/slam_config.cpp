@@ -82,6 +82,7 @@ void Fields(B& b, SlamOptions* o) {
     g.Bind("front_candidate_separation_radians", &o->graph.front_candidate_separation_radians);
     g.Bind("front_field_radius_meters", &o->graph.front_field_radius_meters);
     g.Bind("fuse_odometry_above_match_sigma_meters", &o->graph.fuse_odometry_above_match_sigma_meters);
+    g.Bind("live_redraw_above_meters", &o->graph.live_redraw_above_meters);
     g.Bind("loop_every_nodes", &o->graph.loop_every_nodes);
     g.Bind("loop_min_node_gap", &o->graph.loop_min_node_gap);
     g.Bind("loop_search_radius_meters", &o->graph.loop_search_radius_meters);

@@ -365,6 +365,7 @@ std::shared_ptr<const TrajectoryNode> GraphSlam::LiveNode(int node, std::shared_
 void GraphSlam::AppendLiveNode(int node) {
   InsertScan(*nodes_[node].scan, graph_.poses()[node], insertion_, &live_grid_);
   newest_node_ = LiveNode(node, newest_node_);
+  drawn_poses_.push_back(graph_.poses()[node]);
 }
 
 void GraphSlam::RebuildLiveNodes() {
@@ -471,11 +472,24 @@ Eigen::Matrix3d GraphSlam::ChainCovariance(int from, int to) const {
 
 void GraphSlam::Optimization::Run() {
   graph.Optimize();
-  for (std::size_t i = 0; i < scans.size(); ++i) InsertScan(*scans[i], graph.poses()[i], insertion, &grid);
+  // Redrawn only when some reading moved enough to change a cell: a loop driven again and again
+  // closes at every pass, each closure nudging the graph by millimetres, and redrawing every
+  // reading each time grows with the square of the mission (600 s of the warehouse: 385 s).
+  // A reading's move counts its heading as the displacement it makes 10 m away.
+  double moved_meters = 0.0;
+  for (std::size_t i = 0; i < drawn_poses.size(); ++i) {
+    const Rigid2& now = graph.poses()[i];
+    moved_meters = std::max(moved_meters, (now.translation() - drawn_poses[i].translation()).norm() +
+                                              10.0 * std::abs(NormalizeAngleRadians(now.theta_radians - drawn_poses[i].theta_radians)));
+  }
+  redrawn = !scans.empty() && (force_redraw || moved_meters >= redraw_above_meters);
+  if (redrawn) {
+    for (std::size_t i = 0; i < scans.size(); ++i) InsertScan(*scans[i], graph.poses()[i], insertion, &grid);
+  }
   done.store(true, std::memory_order_release);
 }
 
-bool GraphSlam::OptimizeGraph() {
+bool GraphSlam::OptimizeGraph(bool force_redraw) {
   if (in_flight_) return false;  // one at a time: the closures since wait for the next
   auto job = std::make_shared<Optimization>();
   job->graph = graph_;
@@ -483,6 +497,9 @@ bool GraphSlam::OptimizeGraph() {
     job->grid = OccupancyGrid(options_.resolution_meters);
     job->insertion = insertion_;
     for (const Node& n : nodes_) job->scans.push_back(n.scan);
+    job->drawn_poses = drawn_poses_;
+    job->redraw_above_meters = options_.graph.live_redraw_above_meters;
+    job->force_redraw = force_redraw;
   }
   last_optimized_node_ = static_cast<int>(nodes_.size()) - 1;
   closures_since_optimization_ = 0;
@@ -515,10 +532,11 @@ void GraphSlam::ApplyOptimization(const Optimization& optimized) {
   keyframe_pose_ = correction * keyframe_pose_;
   ++statistics_.optimizations;
   RebuildLocalMap();
-  if (keep_live_map_) {
+  if (keep_live_map_ && optimized.redrawn) {
     live_grid_ = optimized.grid;
     for (int i = optimized_nodes; i < count; ++i) InsertScan(*nodes_[i].scan, graph_.poses()[i], insertion_, &live_grid_);
     RebuildLiveNodes();
+    drawn_poses_ = graph_.poses();
   }
 }
 
@@ -530,7 +548,7 @@ void GraphSlam::Finish() {
   if (closures_since_optimization_ > 0 || was_running) {
     BackgroundRunner background = std::move(background_);
     background_ = {};
-    OptimizeGraph();
+    OptimizeGraph(/*force_redraw=*/true);
     background_ = std::move(background);
   }
 }

@@ -112,13 +112,18 @@ class GraphSlam {
   struct Optimization {
     PoseGraph graph;
     std::vector<std::shared_ptr<const LaserScan>> scans;  // to draw the grid, with keep_live_map
+    std::vector<Rigid2> drawn_poses;  // where the live grid has each reading now
+    double redraw_above_meters = 0.0;
+    bool force_redraw = false;
     InsertionOptions insertion;
     OccupancyGrid grid{0.05};
+    bool redrawn = false;
     std::atomic<bool> done{false};
     void Run();
   };
-  // True when the result was taken in now (the local map then rebuilt).
-  bool OptimizeGraph();
+  // True when the result was taken in now (the local map then rebuilt). `force_redraw`: the
+  // live map is drawn again however little the readings moved.
+  bool OptimizeGraph(bool force_redraw = false);
   void PollOptimization();
   void ApplyOptimization(const Optimization& optimized);
   std::shared_ptr<const TrajectoryNode> LiveNode(int node, std::shared_ptr<const TrajectoryNode> parent) const;
@@ -133,6 +138,7 @@ class GraphSlam {
   OccupancyGrid live_grid_;
   std::shared_ptr<const TrajectoryNode> newest_node_;
   std::vector<NodeReadings> readings_;  // by node, with keep_live_map
+  std::vector<Rigid2> drawn_poses_;     // where live_grid_ and newest_node_ have each reading
   ScanMatcher matcher_;
   CorrelativeMatcher motion_matcher_;
   CorrelativeMatcher loop_matcher_;

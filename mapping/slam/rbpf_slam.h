@@ -107,6 +107,10 @@ struct GraphSlamOptions {
   // The graph is optimised once closures were added and this many readings passed since the
   // last optimisation: closures come in runs as a loop is re-entered, one solve serves the run.
   int optimize_every_nodes = 10;
+  // The live map (serve, map) is drawn again after an optimisation only when some reading moved
+  // this far from where the map has it (a heading change counted as its displacement 10 m
+  // away); half a cell: less changes no cell. Finish() always draws it again.
+  double live_redraw_above_meters = 0.025;
   // Without odometry: every scan's correlative match is refined by point-to-line least squares
   // (PointToLineMatcher) on the front end's readings and the scan tracked a moment before, and a
   // reading's match is that refinement. The correlative search works in whole cells and ranks
