@@ -4,10 +4,19 @@
 #include <cmath>
 #include <cstdio>
 #include <unordered_set>
+#include <utility>
 
 #include <Eigen/Cholesky>
 
 namespace richmap {
+
+TrajectoryNode::~TrajectoryNode() {
+  std::shared_ptr<const TrajectoryNode> next = std::move(parent);
+  // Sole owner of `next`: nobody can take a new reference to it, so its parent can be taken
+  // before it dies, and it dies with none left to free.
+  while (next && next.use_count() == 1) next = std::exchange(next->parent, nullptr);
+}
+
 namespace {
 
 std::shared_ptr<const TrajectoryNode> MakeNode(TrajectoryNode node) {

@@ -241,7 +241,13 @@ struct TrajectoryNode {
   // the ancestry never change.
   mutable std::shared_ptr<const LaserScan> scan;
   mutable NodeReadings readings;
-  std::shared_ptr<const TrajectoryNode> parent;
+  // Mutable only so that a chain is released iteratively (~TrajectoryNode).
+  mutable std::shared_ptr<const TrajectoryNode> parent;
+
+  // Releases the ancestors this node alone holds one by one, not by recursion: a mission's
+  // trajectory is tens of thousands of nodes long, and freeing it through nested destructors
+  // would overflow the thread's stack (a million nodes did).
+  ~TrajectoryNode();
 };
 
 struct Particle {

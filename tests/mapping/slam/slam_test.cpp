@@ -379,5 +379,27 @@ TEST_CASE("Without odometry the motion is found even when stamps understate it, 
   CHECK(radians < DegreesToRadians(1.0));
 }
 
+// A mission's trajectory is one chain of nodes, each holding its parent. Freed by nested
+// destructors, a million of them overflowed the stack; released one by one they do not.
+TEST_CASE("A trajectory of a million nodes is released without recursion", "[mapping][slam]") {
+  std::shared_ptr<const TrajectoryNode> newest;
+  for (int i = 0; i < 1000000; ++i) {
+    auto n = std::make_shared<TrajectoryNode>();
+    n->index = i;
+    n->parent = std::move(newest);
+    newest = std::move(n);
+  }
+  // A second holder of a middle node keeps that part of the chain alive.
+  std::shared_ptr<const TrajectoryNode> middle = newest;
+  for (int i = 0; i < 500000; ++i) middle = middle->parent;
+  newest.reset();
+  REQUIRE(middle);
+  CHECK(middle->index == 499999);
+  int kept = 0;
+  for (const TrajectoryNode* n = middle.get(); n != nullptr; n = n->parent.get()) ++kept;
+  CHECK(kept == 500000);
+  middle.reset();
+}
+
 }  // namespace
 }  // namespace richmap
