@@ -12,6 +12,7 @@
 #include "mapping/evaluation/trajectory_metrics.h"
 #include "mapping/slam/graph_slam.h"
 #include "tests/support/estimate_recorder.h"
+#include "tests/support/laser_only_simulator.h"
 #include "tests/support/late_runner.h"
 
 namespace richmap {
@@ -25,8 +26,7 @@ struct GraphRun {
 // The courtyard loop (148 m) is not here: with the simulator's seed 5 the closures take its
 // error only from 0.45 to 0.41 m (docs/slam-graph.md); a test of it waits for the fix.
 GraphRun MapWorld(const sim::World& world, bool with_odometry, double seconds, SlamOptions options) {
-  sim::SimulatorOptions sim_options;
-  sim_options.thermal.enabled = sim_options.camera.enabled = false;
+  sim::SimulatorOptions sim_options = testing::LaserAndOdometryOnly();
   sim_options.odometry.enabled = with_odometry;
   sim::Simulator simulator(world, sim_options, 5);
   options.use_odometry = with_odometry;
@@ -104,8 +104,7 @@ TEST_CASE("Graph SLAM refuses a closure onto an identical room the trajectory ca
 // as the offline run draws them.
 TEST_CASE("Graph SLAM takes in optimisations that land late, and its live map ends as the offline one",
           "[mapping][slam][graph][integration]") {
-  sim::SimulatorOptions sim_options;
-  sim_options.thermal.enabled = sim_options.camera.enabled = false;
+  sim::SimulatorOptions sim_options = testing::LaserAndOdometryOnly();
   sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), sim_options, 5);
   SlamOptions options;
   REQUIRE(options.Validate().ok());

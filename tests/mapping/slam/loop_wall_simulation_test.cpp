@@ -15,6 +15,7 @@
 #include "mapping/slam/rbpf_slam.h"
 #include "runtime/thread_pool.h"
 #include "tests/support/estimate_recorder.h"
+#include "tests/support/laser_only_simulator.h"
 #include "tests/support/late_runner.h"
 
 namespace richmap {
@@ -78,8 +79,7 @@ Thickness CorridorWallThickness(const OccupancyGrid& grid, const Rigid2& map_fro
 
 TEST_CASE("After the warehouse's hall loop closes, the walls seen before and after it are single lines",
           "[mapping][slam][integration]") {
-  sim::SimulatorOptions sim_options;
-  sim_options.thermal.enabled = sim_options.camera.enabled = false;
+  sim::SimulatorOptions sim_options = testing::LaserAndOdometryOnly();
   sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), sim_options, 1);
   const SlamOptions options;  // serve's defaults
   REQUIRE(options.Validate().ok());
@@ -117,8 +117,7 @@ TEST_CASE("After the warehouse's hall loop closes, the walls seen before and aft
 // from a busy thread), the map redrawn from the corrected poses when one lands.
 TEST_CASE("With the graph back end, optimisations landing late, the walls seen before and after the hall loop are single lines",
           "[mapping][slam][graph][integration]") {
-  sim::SimulatorOptions sim_options;
-  sim_options.thermal.enabled = sim_options.camera.enabled = false;
+  sim::SimulatorOptions sim_options = testing::LaserAndOdometryOnly();
   sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), sim_options, 1);
   RichMapperOptions options;
   options.backend = SlamBackend::kGraph;

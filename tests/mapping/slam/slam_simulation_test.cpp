@@ -8,6 +8,7 @@
 #include "mapping/evaluation/trajectory_metrics.h"
 #include "mapping/slam/rbpf_slam.h"
 #include "tests/support/estimate_recorder.h"
+#include "tests/support/laser_only_simulator.h"
 
 namespace richmap {
 namespace {
@@ -19,8 +20,7 @@ struct Run {
 };
 
 Run MapWorld(const std::string& world, bool with_odometry, double seconds) {
-  sim::SimulatorOptions sim_options;
-  sim_options.thermal.enabled = sim_options.camera.enabled = false;
+  sim::SimulatorOptions sim_options = testing::LaserAndOdometryOnly();
   sim_options.odometry.enabled = with_odometry;
   sim::Simulator simulator(*sim::LoadBuiltinWorld(world), sim_options, 5);
   SlamOptions options;
