@@ -107,6 +107,8 @@ void Fields(B& b, SlamOptions* o) {
     g.Bind("track_speed_seconds", &o->graph.track_speed_seconds);
     g.Bind("track_prior_sigma_meters", &o->graph.track_prior_sigma_meters);
     g.Bind("track_prior_sigma_radians", &o->graph.track_prior_sigma_radians);
+    g.Bind("track_degenerate_below_points", &o->graph.track_degenerate_below_points);
+    g.Bind("tracked_weakest_sigma_meters", &o->graph.tracked_weakest_sigma_meters);
   }
 }
 

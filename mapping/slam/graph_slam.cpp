@@ -74,6 +74,7 @@ GraphSlam::GraphSlam(const SlamOptions& options, ParallelFor parallel, Backgroun
       loop_matcher_(LoopMatcherOptions(options)),
       local_map_(options.resolution_meters) {
   insertion_.max_usable_range_meters = options.max_usable_range_meters;
+  point_to_line_.degenerate_below_points = options.graph.track_degenerate_below_points;
 }
 
 void GraphSlam::InsertIntoLocalMap(int node) {
@@ -196,7 +197,11 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
     if (point_to_line) {
       if (reference_stale_) RebuildReference();
       const GraphSlamOptions& g = options_.graph;
-      const PointToLineResult refined = MatchPointToLine(reference_, scan, chosen.pose, latest * kept_speed,
+      // From the speed's prediction, not the correlative pose: at 40 Hz the prediction is a
+      // centimetre or two off, while the search, in whole cells, hops a cell or ten along a
+      // corridor, and the refinement converges where it starts.
+      const Rigid2 predicted = latest * kept_speed;
+      const PointToLineResult refined = MatchPointToLine(reference_, scan, predicted, predicted,
                                                          Information(g.track_prior_sigma_meters, g.track_prior_sigma_radians),
                                                          point_to_line_);
       if (refined.used > 0 && refined.paired >= options_.min_matched_fraction * refined.used) {
@@ -298,7 +303,7 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
       trusted ? ShapedInformation(refined_front_end ? tracked_information_ : MatchHessian(matcher_, local_map_, prepared, pose),
                                   pose.theta_radians,
                                   options_.graph.sequential_sigma_meters, options_.graph.sequential_sigma_radians,
-                                  options_.graph.weakest_sigma_meters)
+                                  refined_front_end ? options_.graph.tracked_weakest_sigma_meters : options_.graph.weakest_sigma_meters)
               : Information(0.2, DegreesToRadians(5.0));
   // The match may barely hold the robot along a corridor; the wheels still say how far it
   // went, with the motion model's spread for this increment. Their information is added to

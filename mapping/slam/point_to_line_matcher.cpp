@@ -15,6 +15,9 @@ Status PointToLineOptions::Validate() const {
   }
   if (!(huber_meters > 0.0) || !(point_sigma_meters > 0.0)) return Status::Error("point_to_line: huber and sigma must be > 0");
   if (max_points < 10) return Status::Error("point_to_line.max_points: must be >= 10");
+  if (!(degenerate_below_points >= 0.0 && degenerate_below_points <= 1000.0)) {
+    return Status::Error("point_to_line.degenerate_below_points: must be in [0, 1000]");
+  }
   return Status::Ok();
 }
 
@@ -43,25 +46,29 @@ void ReferencePoints::Clear() {
 SurfacePoints SurfaceOf(const LaserScan& scan, double max_range_meters) {
   SurfacePoints surface;
   const std::vector<Eigen::Vector2d> local = Endpoints(scan, max_range_meters, 1);
-  // Neighbours along the scan closer than this lie on one surface with the point.
+  // A normal is fitted to the neighbours along the scan within kNeighbourMeters: the three
+  // beams either side, and more while they lie within kMinReachMeters. Close to the laser three
+  // beams span millimetres, where range noise tilts the fit at random; such a normal pins the
+  // motion along a corridor wall as if the wall ran across it. A short face (a niche's side)
+  // gets a normal only where its points alone span kMinReachMeters.
   constexpr double kNeighbourMeters = 0.25;
-  constexpr std::size_t kReach = 3;
+  constexpr double kMinReachMeters = 0.15;
+  constexpr std::size_t kBeams = 3, kMaxBeams = 64;
   for (std::size_t i = 0; i < local.size(); ++i) {
+    const auto joins = [&](std::size_t j) {
+      const double d = (local[j] - local[i]).norm();
+      const std::size_t beams = j > i ? j - i : i - j;
+      return d <= kNeighbourMeters && beams <= kMaxBeams && (beams <= kBeams || d < kMinReachMeters);
+    };
+    std::size_t first = i, last = i;
+    while (first > 0 && joins(first - 1)) --first;
+    while (last + 1 < local.size() && joins(last + 1)) ++last;
+    if (last - first + 1 < 3 || (local[last] - local[first]).norm() < kMinReachMeters) continue;
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    int count = 0;
-    const std::size_t first = i >= kReach ? i - kReach : 0, last = std::min(local.size() - 1, i + kReach);
-    for (std::size_t j = first; j <= last; ++j) {
-      if ((local[j] - local[i]).norm() <= kNeighbourMeters) {
-        mean += local[j];
-        ++count;
-      }
-    }
-    if (count < 3) continue;
-    mean /= count;
+    for (std::size_t j = first; j <= last; ++j) mean += local[j];
+    mean /= static_cast<double>(last - first + 1);
     Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
-    for (std::size_t j = first; j <= last; ++j) {
-      if ((local[j] - local[i]).norm() <= kNeighbourMeters) scatter += (local[j] - mean) * (local[j] - mean).transpose();
-    }
+    for (std::size_t j = first; j <= last; ++j) scatter += (local[j] - mean) * (local[j] - mean).transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(scatter);
     if (eigen.eigenvalues()(0) > 0.1 * eigen.eigenvalues()(1)) continue;  // not a line
     surface.points.push_back(local[i]);
@@ -139,6 +146,20 @@ PointToLineResult MatchPointToLine(const ReferencePoints& reference, const Laser
     }
     const Eigen::Vector3d from_prior(pose.x_meters - prior.x_meters, pose.y_meters - prior.y_meters,
                                      NormalizeAngleRadians(pose.theta_radians - prior.theta_radians));
+    // Directions of translation held by fewer points' worth than `degenerate_below_points` are
+    // left to the prior (Zhang, Kaess, Singh, ICRA 2016): down a corridor one return on a
+    // niche's edge, whose normal is never exact, would otherwise outweigh the speed and stop
+    // the robot.
+    const double threshold = options.degenerate_below_points * inverse_variance;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> held(h_points.topLeftCorner<2, 2>());
+    Eigen::Matrix3d keep = Eigen::Matrix3d::Identity();
+    for (int e = 0; e < 2; ++e) {
+      if (held.eigenvalues()(e) < threshold) {
+        keep.topLeftCorner<2, 2>() -= held.eigenvectors().col(e) * held.eigenvectors().col(e).transpose();
+      }
+    }
+    h_points = keep * h_points * keep;
+    g = keep * g;
     const Eigen::Matrix3d h = h_points + prior_information;
     const Eigen::Vector3d step = -h.ldlt().solve(g + prior_information * from_prior);
     result.information = h_points;

@@ -33,6 +33,9 @@ struct PointToLineOptions {
   double huber_meters = 0.03;          // residuals beyond count linearly (a person, a door moved)
   double point_sigma_meters = 0.03;    // of one point's distance to its line (range noise, wall texture)
   int max_points = 360;                // the scan's returns used, evenly subsampled
+  // A direction of translation the points hold less firmly than this many points lying
+  // across it is set by the prior alone; 0 keeps every direction.
+  double degenerate_below_points = 3.0;
   double max_range_meters = 30.0;
   Status Validate() const;
 };
@@ -68,7 +71,8 @@ class ReferencePoints {
 
 struct PointToLineResult {
   Rigid2 pose;
-  // Of the points alone, without the prior: (x, y, theta) in the map frame, inverse covariance.
+  // Of the points alone, without the prior, and without the directions left to it: (x, y,
+  // theta) in the map frame, inverse covariance.
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
   int paired = 0;            // points paired in the last iteration
   int used = 0;              // points tried

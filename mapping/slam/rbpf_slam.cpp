@@ -68,6 +68,12 @@ Status GraphSlamOptions::Validate() const {
   if (!(track_prior_sigma_meters > 0.0) || !(track_prior_sigma_radians > 0.0)) {
     return Status::Error("slam.graph.track_prior_sigma_*: must be > 0");
   }
+  if (!(track_degenerate_below_points >= 0.0 && track_degenerate_below_points <= 1000.0)) {
+    return Status::Error("slam.graph.track_degenerate_below_points: must be in [0, 1000]");
+  }
+  if (!(tracked_weakest_sigma_meters > 0.0 && tracked_weakest_sigma_meters <= 100.0)) {
+    return Status::Error("slam.graph.tracked_weakest_sigma_meters: must be in (0, 100]");
+  }
   if (!(sequential_sigma_meters > 0.0) || !(sequential_sigma_radians > 0.0) || !(loop_sigma_meters > 0.0) ||
       !(loop_sigma_radians > 0.0)) {
     return Status::Error("slam.graph.*_sigma_*: must be > 0");

@@ -123,6 +123,20 @@ struct GraphSlamOptions {
   double track_speed_seconds = 0.5;
   double track_prior_sigma_meters = 0.03;  // of the speed's prediction, per scan
   double track_prior_sigma_radians = DegreesToRadians(1.0);
+  // A direction the tracked scan's points hold less firmly than this many points lying across
+  // it is left to the speed (PointToLineOptions::degenerate_below_points). Down the courtyard's
+  // corridors a return or two on a niche's edge, whose normal is never exact, outweighed the
+  // speed and stopped the robot for 6 m (ATE 3.1 m); 10 points lets the start corridor, where
+  // a few returns behind say how fast the robot sets off, be lost.
+  double track_degenerate_below_points = 3.0;
+  // A tracked reading's edge (laser only, refined) holds its points' directions as they say;
+  // a direction they left to the tracked speed is held this firmly: over one reading's
+  // 0.25 m the speed errs by centimetres, not by the 0.3 m (weakest_sigma_meters) a grid match
+  // along a corridor is allowed. With 0.3 m a closure's guess along a corridor bent the
+  // courtyard's 148 m by 2-4 m. Tried and not kept: this much per second since the reading
+  // before (0.12 m/s: 5 cm at the courtyard's pace, less at turns), and 0.3 m where the speed
+  // came from readings seconds apart: sim seeds 8 and 1 then broke (1.03, 0.93 m).
+  double tracked_weakest_sigma_meters = 0.05;
   Status Validate() const;
 };
 

@@ -23,8 +23,6 @@ struct GraphRun {
   GraphSlamStatistics statistics;
 };
 
-// The courtyard loop (148 m) is not here: with the simulator's seed 5 the closures take its
-// error only from 0.45 to 0.41 m (docs/slam-graph.md); a test of it waits for the fix.
 GraphRun MapWorld(const sim::World& world, bool with_odometry, double seconds, SlamOptions options) {
   sim::SimulatorOptions sim_options = testing::LaserAndOdometryOnly();
   sim_options.odometry.enabled = with_odometry;
@@ -59,6 +57,20 @@ TEST_CASE("Graph SLAM maps the warehouse from the laser alone", "[mapping][slam]
   CHECK(run.absolute.matched > 1000);
   CHECK(run.absolute.rmse_meters < 0.04);  // measured 0.020 here (0.018 on 200 s); the filter 0.025
   CHECK(run.absolute.rotation_degrees.mean < 0.3);
+}
+
+// The courtyard (148 m of plain 2.5 m corridor round a closed yard, four shallow niches): with
+// no odometry, each corridor's length is seen only once its far wall comes within the laser's
+// 30 m, and the lap is closed only by recognising the start 148 m on. Before the tracked scans
+// left the directions their points barely hold to the speed, the estimate stood still for 6 m
+// in two corridors and the ATE was 3.1 m (docs/slam-graph.md).
+TEST_CASE("Graph SLAM maps the courtyard loop from the laser alone at its true length", "[mapping][slam][graph][integration]") {
+  const GraphRun run = MapWorld("courtyard", /*with_odometry=*/false, 300.0, /*close_loops=*/true);
+  INFO("ATE RMSE " << run.absolute.rmse_meters << " m, max " << run.absolute.translation_meters.max << " m, "
+                   << run.statistics.loop_closures << " closures");
+  CHECK(run.absolute.matched > 10000);
+  CHECK(run.statistics.loop_closures > 0);
+  CHECK(run.absolute.rmse_meters < 0.3);  // the issue's bound; measured 0.09 (sim seed 5)
 }
 
 TEST_CASE("Graph SLAM with odometry maps the warehouse to centimetres", "[mapping][slam][graph][integration]") {

@@ -1,6 +1,7 @@
 // Point-to-line refinement: down a corridor the wall ahead alone says how far the robot went,
 // to a fraction of a cell; with no wall ahead the prior does, and the information says so.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -78,6 +79,64 @@ TEST_CASE("Point to line: returns that lie on no surface get no normal", "[mappi
   }
   CHECK(SurfaceOf(scattered, 30.0).points.size() < scattered.range_meters.size() / 20);
   CHECK(SurfaceOf(PlainCorridorScan(Rigid2{}, true), 30.0).points.size() > 900);
+}
+
+TEST_CASE("Point to line: a wall half a metre away gets its true normal through centimetre range noise", "[mapping][slam]") {
+  // Close to the laser three beams either side span a few millimetres, and 1 cm of range
+  // noise tilts a line fitted to them at random.
+  LaserScan scan = PlainCorridorScan(Rigid2{0.0, 0.75, 0.0}, false);
+  std::uint32_t state = 777;
+  for (float& r : scan.range_meters) {
+    state = state * 1664525u + 1013904223u;
+    r += 0.01f * (static_cast<float>(state >> 8) / static_cast<float>(1u << 24) - 0.5f) * 2.0f;
+  }
+  const SurfacePoints surface = SurfaceOf(scan, 30.0);
+  int near = 0;
+  double worst_degrees = 0.0;
+  for (std::size_t i = 0; i < surface.points.size(); ++i) {
+    if (surface.points[i].norm() > 1.0) continue;  // the near wall, 0.5 m to the left
+    ++near;
+    worst_degrees = std::max(worst_degrees, RadiansToDegrees(std::acos(std::min(1.0, std::abs(surface.normals[i].y())))));
+  }
+  INFO(near << " near points, worst normal off by " << worst_degrees << " degrees");
+  CHECK(near > 100);
+  CHECK(worst_degrees < 5.0);
+}
+
+TEST_CASE("Point to line: a direction held by a return or two is left to the speed", "[mapping][slam]") {
+  // A plain corridor, and one face across it 8 m ahead, 0.1 m wide, whose two returns sit
+  // 1 cm from where the reference has them (a niche's edge, seen from a little further on).
+  ReferencePoints reference;
+  reference.Add(SurfaceOf(PlainCorridorScan(Rigid2{}, false), 30.0), Rigid2{});
+  SurfacePoints edge;
+  const Rigid2 truth{0.015, 0.0, 0.0};
+  const LaserScan scan = PlainCorridorScan(truth, false);
+  // The edge's reference points: at the scan's two returns nearest 8 m ahead on the left
+  // wall, 1 cm further on.
+  std::vector<std::pair<double, Eigen::Vector2d>> ahead;
+  for (std::size_t i = 0; i < scan.beam_count(); ++i) {
+    const double a = scan.BeamAngleRadians(i), r = scan.range_meters[i];
+    const Eigen::Vector2d p = truth * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+    if (r < 30.0 && p.y() > 0.0) ahead.emplace_back(std::abs(p.x() - 8.0), p);
+  }
+  std::sort(ahead.begin(), ahead.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  int added = 0;
+  for (std::size_t i = 0; i < ahead.size() && added < 2; ++i, ++added) {
+    edge.points.push_back(ahead[i].second + Eigen::Vector2d(0.01, 0.0));
+    edge.normals.emplace_back(1.0, 0.0);
+  }
+  REQUIRE(added == 2);
+  reference.Add(edge, Rigid2{});
+  const Rigid2 kept_speed{0.015, 0.0, 0.0};
+  PointToLineOptions options;
+  const PointToLineResult left = MatchPointToLine(reference, scan, kept_speed, kept_speed, Prior(0.03, DegreesToRadians(1.0)), options);
+  options.degenerate_below_points = 0.0;
+  const PointToLineResult pulled = MatchPointToLine(reference, scan, kept_speed, kept_speed, Prior(0.03, DegreesToRadians(1.0)), options);
+  INFO("left to the speed: x " << left.pose.x_meters << ", pulled by the edge: x " << pulled.pose.x_meters);
+  CHECK(left.pose.x_meters == Approx(kept_speed.x_meters).margin(0.001));
+  CHECK(pulled.pose.x_meters > kept_speed.x_meters + 0.003);  // the two returns outweigh the speed
+  CHECK(left.information(0, 0) < 1e-6 * left.information(1, 1));
+  CHECK(std::abs(left.pose.y_meters) < 0.002);
 }
 
 }  // namespace
