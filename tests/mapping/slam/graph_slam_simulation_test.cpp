@@ -70,7 +70,7 @@ TEST_CASE("Graph SLAM maps the courtyard loop from the laser alone at its true l
                    << run.statistics.loop_closures << " closures");
   CHECK(run.absolute.matched > 10000);
   CHECK(run.statistics.loop_closures > 0);
-  CHECK(run.absolute.rmse_meters < 0.3);  // the issue's bound; measured 0.09 (sim seed 5)
+  CHECK(run.absolute.rmse_meters < 0.3);  // the issue's bound; measured 0.109 (simulator seed 5)
 }
 
 TEST_CASE("Graph SLAM with odometry maps the warehouse to centimetres", "[mapping][slam][graph][integration]") {
