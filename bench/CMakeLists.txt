@@ -11,6 +11,8 @@ add_executable(fusion_bench fusion_bench.cpp)
 target_link_libraries(fusion_bench PRIVATE richmap_simulator)
 add_executable(slam_memory_bench slam_memory_bench.cpp)
 target_link_libraries(slam_memory_bench PRIVATE richmap_mapping Threads::Threads)
+add_executable(relation_floor relation_floor.cpp)
+target_link_libraries(relation_floor PRIVATE richmap_replay richmap_mapping)
 add_executable(laser_odometry_probe laser_odometry_probe.cpp)
 target_link_libraries(laser_odometry_probe PRIVATE richmap_replay)
 # Not linked to richmap: it runs the executable in child processes, so nothing a mutated log
