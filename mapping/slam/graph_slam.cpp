@@ -186,14 +186,23 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
     // Only for scans a moment apart, whose motion is under a cell: scans seconds apart (a log
     // that kept one in fifteen) move cells, which the correlative search and the hill climb
     // resolve, and there the speed says little and clutter offers wrong neighbours.
-    const bool point_to_line =
+    bool point_to_line =
         options_.graph.point_to_line_without_odometry && seconds_since_last_scan <= options_.graph.keyframe_seconds;
-    if (!point_to_line) tracked_refined_ = false;
     const Rigid2 kept_speed = point_to_line ? TrackedSpeed(seconds_since_last_scan) : NodesSpeed(seconds_since_last_scan);
     const CorrelativeResult chosen = MatchMotion(options_, motion_matcher_, motion_field_, local_map_, prepared, latest,
                                                  kept_speed, seconds_since_last_scan, last_match_score_, parallel_);
     last_match_score_ = chosen.score;
     Rigid2 estimate = chosen.pose;
+    // A scan stamped a moment after the last that turned more than the moment allows (Intel's
+    // log: 30 degrees in 10 ms, turning on the spot) has a wrong stamp, so the speed's
+    // prediction is wrong too, and a refinement from it lands where it starts, 0.1-0.3 m off
+    // (Intel laser only: 0.0979 m over the 150 relations with this, 0.1049 without). The
+    // correlative search found the turn; the scan is matched as one seconds apart.
+    if (point_to_line &&
+        std::abs((latest.inverse() * chosen.pose).theta_radians) > TurnAllowedRadians(options_, seconds_since_last_scan)) {
+      point_to_line = false;
+    }
+    if (!point_to_line) tracked_refined_ = false;
     if (point_to_line) {
       if (reference_stale_) RebuildReference();
       const GraphSlamOptions& g = options_.graph;

@@ -488,14 +488,17 @@ Rigid2 KeptSpeed(const Rigid2& before, double before_stamp_seconds, const Rigid2
   return Rigid2{ratio * motion.x_meters, ratio * motion.y_meters, ratio * motion.theta_radians};
 }
 
+double TurnAllowedRadians(const SlamOptions& options, double seconds_since_last_scan) {
+  return DegreesToRadians(2.0) + options.max_turn_radians_per_second * seconds_since_last_scan;
+}
+
 CorrelativeResult MatchMotion(const SlamOptions& options, const CorrelativeMatcher& matcher,
                               const CorrelativeField& field, const OccupancyGrid& local_map, const PreparedScan& prepared,
                               const Rigid2& latest, const Rigid2& kept_speed, double seconds_since_last_scan,
                               double last_match_score, const ParallelFor& parallel) {
   const double linear = std::min(options.correlative.linear_window_meters,
                                  0.1 + options.max_speed_meters_per_second * seconds_since_last_scan);
-  const double angular = std::min(options.correlative.angular_window_radians,
-                                  DegreesToRadians(2.0) + options.max_turn_radians_per_second * seconds_since_last_scan);
+  const double angular = std::min(options.correlative.angular_window_radians, TurnAllowedRadians(options, seconds_since_last_scan));
   auto search = [&](double linear_window, double angular_window) {
     const bool narrow = linear_window < options.correlative.linear_window_meters;
     const Rigid2 center = narrow ? latest * kept_speed : latest;

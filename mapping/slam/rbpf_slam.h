@@ -220,6 +220,11 @@ Status CheckMapLimits(const SlamOptions& options, double stamp_seconds, double m
 Rigid2 KeptSpeed(const Rigid2& before, double before_stamp_seconds, const Rigid2& after, double after_stamp_seconds,
                  double dt);
 
+// Without odometry, how far the robot can have turned in `seconds_since_last_scan` by its
+// stamps: the bound MatchMotion first searches within. A match turned past it says the
+// stamps are wrong (real logs hold scans stamped 10 ms apart that turned 30 degrees).
+double TurnAllowedRadians(const SlamOptions& options, double seconds_since_last_scan);
+
 // Without odometry, the motion of the robot since `latest` (the estimate for the scan
 // before): the best hypothesis the correlative search finds on `field` (of `local_map`, the
 // last few readings) within `linear` x `angular` — narrowed by the time since the last scan —

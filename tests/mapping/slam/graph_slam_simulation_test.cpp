@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "drivers/simulator/laser_simulator.h"
 #include "drivers/simulator/simulator.h"
 #include "mapping/evaluation/trajectory_metrics.h"
 #include "mapping/slam/graph_slam.h"
@@ -71,6 +72,47 @@ TEST_CASE("Graph SLAM maps the courtyard loop from the laser alone at its true l
   CHECK(run.absolute.matched > 10000);
   CHECK(run.statistics.loop_closures > 0);
   CHECK(run.absolute.rmse_meters < 0.3);  // the issue's bound; measured 0.109 (simulator seed 5)
+}
+
+// Intel's log holds scans stamped 10-180 ms after the one before that turned 30 degrees on the
+// spot. Tracked as a moment apart, the refinement starts from the speed's prediction (no turn),
+// pairs the clutter of the readings before wrongly and lands near where it starts, 0.1-0.3 m
+// off; matched as seconds apart, the turn is found.
+TEST_CASE("Graph SLAM without odometry finds a turn its stamps understate", "[mapping][slam][graph]") {
+  sim::SimulatorOptions sim_options = testing::LaserAndOdometryOnly();
+  sim_options.odometry.enabled = false;
+  const sim::LaserSimulator laser(sim_options.laser);
+  SlamOptions options;
+  options.use_odometry = false;
+  REQUIRE(options.Validate().ok());
+  for (const double degrees : {15.0, 30.0, 45.0}) {
+    sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), sim_options, 3);
+    GraphSlam slam(options);
+    double kept_stamp = -1.0;
+    LaserScan last;
+    // A log that kept a scan a second, as Intel's does.
+    while (simulator.now_seconds() < 40.0) {
+      for (const auto& m : simulator.Step()) {
+        const auto* scan = std::get_if<LaserScan>(&m);
+        if (scan == nullptr || scan->stamp_seconds < kept_stamp + 1.0) continue;
+        REQUIRE(slam.AddScan(*scan, std::nullopt).ok());
+        kept_stamp = scan->stamp_seconds;
+      }
+    }
+    const Rigid2 truth_before = simulator.true_pose();
+    const Rigid2 turned = truth_before * Rigid2{0.0, 0.0, DegreesToRadians(degrees)};
+    const sim::SceneGeometry geometry(simulator.world(), sim::EvaluateScene(simulator.world(), simulator.now_seconds()));
+    std::mt19937_64 rng(7);
+    REQUIRE(slam.AddScan(laser.Scan(simulator.world(), geometry, truth_before, kept_stamp + 1.0, &rng), std::nullopt).ok());
+    const Rigid2 before = slam.BestTrajectory()[static_cast<std::size_t>(slam.latest_node_index())] * slam.latest_node_from_robot();
+    REQUIRE(slam.AddScan(laser.Scan(simulator.world(), geometry, turned, kept_stamp + 1.01, &rng), std::nullopt).ok());
+    const Rigid2 after = slam.BestTrajectory()[static_cast<std::size_t>(slam.latest_node_index())] * slam.latest_node_from_robot();
+    const Rigid2 error = (truth_before.inverse() * turned).inverse() * (before.inverse() * after);
+    INFO(degrees << " degrees: the turn's estimate off by " << error.x_meters << " " << error.y_meters << " m, "
+                 << RadiansToDegrees(error.theta_radians) << " degrees");
+    CHECK(std::hypot(error.x_meters, error.y_meters) < 0.03);
+    CHECK(std::abs(error.theta_radians) < DegreesToRadians(1.0));
+  }
 }
 
 TEST_CASE("Graph SLAM with odometry maps the warehouse to centimetres", "[mapping][slam][graph][integration]") {
