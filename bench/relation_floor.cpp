@@ -10,12 +10,15 @@
 // a way to map. w = 0 lets the fit trade any heading error for translation; 0.3 keeps the mean
 // rotation error near a mapped trajectory's.
 //
-//   relation_floor LOG TRAJECTORY RELATIONS [w=0.3] [iterations=25] [graph|distance|time]
+//   relation_floor LOG TRAJECTORY RELATIONS [w=0.3] [iterations=25] [graph|distance|time] [max_dt=0.1]
 // The last argument picks the rule fitted under: `graph` is slam's; `distance` and `time`
 // spread the correction the second reading needs over the odometry poses by their share of
 // the step's distance or time (both tried as slam's rule and measured worse, docs/slam-graph.md).
-// LOG with odometry, every scan processed (true of CSAIL's and Intel's logs with the defaults);
-// relation ends are matched to the nearest pose within 0.1 s, as `richmap eval` does.
+// Every scan must have been processed (true of CSAIL's and Intel's logs with the defaults).
+// Relation ends are matched to the nearest pose within max_dt, as `richmap eval --max-dt` does.
+// A log without odometry has a pose at each scan only: the fit then says what the matching of
+// stamps alone costs (two relation ends on one scan, a scan stamped ms from a relation's end
+// that the robot had left).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -52,12 +55,13 @@ struct Matched {
 
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: relation_floor LOG TRAJECTORY RELATIONS [w=0.3] [iterations=25] [graph|distance|time]\n");
+    std::fprintf(stderr, "usage: relation_floor LOG TRAJECTORY RELATIONS [w=0.3] [iterations=25] [graph|distance|time] [max_dt=0.1]\n");
     return 2;
   }
   const double w = argc > 4 ? std::atof(argv[4]) : 0.3;
   const int iterations = argc > 5 ? std::atoi(argv[5]) : 25;
   const std::string rule = argc > 6 ? argv[6] : "graph";
+  const double max_dt_seconds = argc > 7 ? std::atof(argv[7]) : 0.1;
   if (rule != "graph" && rule != "distance" && rule != "time") {
     std::fprintf(stderr, "relation_floor: rule '%s': expected graph, distance or time\n", rule.c_str());
     return 2;
@@ -91,14 +95,11 @@ int main(int argc, char** argv) {
       continue;
     }
     const auto& scan = std::get<LaserScan>(m);
+    // Without odometry there are no poses between scans, and the odometry at a scan is unused.
     const std::optional<Rigid2> at = scan.odom_from_robot ? scan.odom_from_robot : odometry;
-    if (!at) {
-      std::fprintf(stderr, "%s: a scan before any odometry; the floor needs a log with odometry\n", argv[1]);
-      return 1;
-    }
     if (!poses.empty() && poses.back().stamp_seconds == scan.stamp_seconds) poses.pop_back();
     node_stamp.push_back(scan.stamp_seconds);
-    node_odometry.push_back(*at);
+    node_odometry.push_back(at.value_or(Rigid2{}));
     poses.push_back({scan.stamp_seconds, static_cast<int>(node_stamp.size()) - 1, Rigid2{}, true});
   }
   const int nodes_count = static_cast<int>(node_stamp.size());
@@ -120,7 +121,7 @@ int main(int argc, char** argv) {
   auto nearest = [&](double t) {
     auto it = std::lower_bound(by_stamp.begin(), by_stamp.end(), t, [](const StampedPose& p, double s) { return p.stamp_seconds < s; });
     int best = -1;
-    double best_dt = 0.1;
+    double best_dt = max_dt_seconds;
     for (auto j : {it - 1, it}) {
       if (j < by_stamp.begin() || j >= by_stamp.end()) continue;
       if (std::abs(j->stamp_seconds - t) <= best_dt) {
@@ -186,8 +187,28 @@ int main(int argc, char** argv) {
       rotation += std::abs(e.z());
       total += cost(e);
     }
+    // Relations whose two ends match one pose, and those with an end on such a pose: the
+    // stamps name two moments there (Intel's log: 6 ms and 0.33 m apart) and the pose can be
+    // only one of them.
+    std::set<int> doubled;
+    for (const Matched& r : matched) {
+      if (r.first == r.second) doubled.insert(r.first);
+    }
+    double sums[3] = {0, 0, 0};  // ends on one pose; an end on a doubled pose; the rest
+    int counts[3] = {0, 0, 0};
+    for (const Matched& r : matched) {
+      const int group = r.first == r.second ? 0 : (doubled.count(r.first) || doubled.count(r.second)) ? 1 : 2;
+      const Eigen::Vector3d e = error_of(r, resolved);
+      sums[group] += std::hypot(e.x(), e.y());
+      ++counts[group];
+    }
     std::printf("%s: translation %.4f m, rotation %.3f deg (mean over %zu relations)\n", what, translation / matched.size(),
                 RadiansToDegrees(rotation / matched.size()), matched.size());
+    if (!doubled.empty()) {
+      std::printf("  both ends on one pose: %d, %.4f m; an end on such a pose: %d, %.4f m; the other %d: %.4f m\n", counts[0],
+                  sums[0] / std::max(1, counts[0]), counts[1], sums[1] / std::max(1, counts[1]), counts[2],
+                  sums[2] / std::max(1, counts[2]));
+    }
     return total;
   };
 
