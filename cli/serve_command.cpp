@@ -420,10 +420,6 @@ int RunServe(const std::vector<std::string>& args) {
     return 2;
   }
   mapper_options.backend = *backend;
-  if (*backend == SlamBackend::kGraph && !flags.GetString("state").empty()) {
-    std::cerr << "serve: --state needs --backend rbpf: the graph back end cannot continue a saved map yet\n";
-    return 2;
-  }
   ApplyFusion(*fusion, &mapper_options);
   if (Status s = mapper_options.Validate(); !s.ok()) {
     std::cerr << "serve: " << s.message() << "\n";

@@ -347,16 +347,20 @@ Rigid2 RichMapper::latest_node_from_robot() const {
 
 Status RichMapper::Resume(const SavedMap& saved) {
   if (scans() > 0 || !waiting_.empty()) return Status::Error("resume: the mapper has already mapped");
-  if (!rbpf_) return Status::Error("resume: the graph back end cannot continue a saved map yet (the particle filter can)");
   if (saved.temperature.resolution_meters() != saved.occupancy.resolution_meters() ||
       saved.objects.resolution_meters() != saved.occupancy.resolution_meters()) {
     return Status::Error("resume: the saved layers' cells differ in size from the occupancy grid's");
   }
-  if (Status s = rbpf_->Resume(saved.occupancy, saved.trajectory, saved.map_from_robot, saved.scans); !s.ok()) return s;
-  const Particle& best = rbpf_->particle(rbpf_->best_particle());
-  layers_.Resume(saved.temperature, saved.objects, best.node);
+  if (rbpf_) {
+    if (Status s = rbpf_->Resume(saved.occupancy, saved.trajectory, saved.map_from_robot, saved.scans); !s.ok()) return s;
+  } else if (Status s = graph_->Resume(saved.occupancy, saved.trajectory, saved.map_from_robot, saved.scans); !s.ok()) {
+    return s;
+  }
+  // The saved layers are the checkpoint at the saved trajectory's newest node: every trajectory
+  // followed from now on descends from it (the graph's new readings hang below it too).
+  layers_.Resume(saved.temperature, saved.objects, newest_node());
   tracker_.Resume(saved.instances, saved.removed);
-  latest_pose_ = best.pose * rbpf_->latest_node_from_robot();
+  latest_pose_ = newest_node()->pose * latest_node_from_robot();
   latest_stamp_seconds_ = saved.stamp_seconds;
   return Status::Ok();
 }

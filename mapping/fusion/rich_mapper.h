@@ -156,7 +156,8 @@ class RichMapper {
   // Releases every waiting scan (end of a log).
   int Flush();
   // Restarts on a saved map (before the first message): mapping continues from its last pose,
-  // every particle at the saved best one.
+  // every particle at the saved best one (RbpfSlam::Resume), or the graph's new readings over
+  // the saved map (GraphSlam::Resume).
   Status Resume(const SavedMap& saved);
 
   // The back end in use: exactly one of these is not null.

@@ -122,8 +122,10 @@ Rigid2 GraphSlam::NodesSpeed(double dt) const {
 
 void GraphSlam::RebuildLocalMap() {
   const int count = static_cast<int>(nodes_.size());
-  local_map_ = OccupancyGrid(options_.resolution_meters);
   local_map_first_ = std::max(0, count - options_.graph.local_map_nodes);
+  // Until its own readings fill it, a resumed front end matches on the saved map too: the
+  // first readings after a restart have nothing else to stand on.
+  local_map_ = resumed_grid_ && local_map_first_ == 0 ? *resumed_grid_ : OccupancyGrid(options_.resolution_meters);
   for (int i = local_map_first_; i < count; ++i) InsertIntoLocalMap(i);
 }
 
@@ -139,7 +141,15 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   const PreparedScan prepared = matcher_.Prepare(scan, options_.resolution_meters);
 
   if (nodes_.empty()) {
-    const Rigid2 start = options_.use_odometry ? *odom_from_robot : Rigid2{};
+    Rigid2 start = resumed_grid_ ? resumed_map_from_robot_ : options_.use_odometry ? *odom_from_robot : Rigid2{};
+    if (resumed_grid_) {
+      // The robot may have moved a little while the mapper was down: its first scan is placed
+      // on the saved map, from where the last scan put it.
+      const MatchResult m = matcher_.Optimize(*resumed_grid_, prepared, start);
+      if (!prepared.endpoints.empty() && m.matched_beams >= options_.min_matched_fraction * prepared.endpoints.size()) {
+        start = m.pose;
+      }
+    }
     graph_.AddNode(start);
     nodes_.push_back({scan.stamp_seconds, std::make_shared<const LaserScan>(scan), 0.0, nullptr, Rigid2{}, Eigen::Matrix3d::Zero()});
     if (!options_.use_odometry && options_.graph.point_to_line_without_odometry) {
@@ -149,7 +159,7 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
     tracked_.emplace_back(scan.stamp_seconds, start);
     scan_bytes_ += sizeof(LaserScan) + scan.range_meters.size() * sizeof(float) * 2;
     odometry_at_node_ = odom_from_robot.value_or(Rigid2{});
-    first_position_meters_ = start.translation();
+    if (!resumed_grid_) first_position_meters_ = start.translation();
     odometry_restarted_ = false;
     latest_node_from_robot_ = Rigid2{};
     RebuildLocalMap();
@@ -365,9 +375,46 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
   return true;
 }
 
+Status GraphSlam::Resume(const OccupancyGrid& grid, const std::vector<RbpfSlam::SavedNode>& trajectory,
+                         const Rigid2& latest_map_from_robot, int scans) {
+  if (!nodes_.empty() || resumed_grid_) return Status::Error("slam: resume only before the first scan");
+  if (trajectory.empty()) return Status::Error("slam: a saved map without a trajectory cannot be resumed");
+  if (grid.resolution_meters() != options_.resolution_meters) {
+    return Status::Error("slam: the saved map's cells are " + std::to_string(grid.resolution_meters()) + " m, the graph's " +
+                         std::to_string(options_.resolution_meters) + " m");
+  }
+  resumed_grid_ = grid;
+  std::shared_ptr<const TrajectoryNode> node;
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    auto n = std::make_shared<TrajectoryNode>();
+    n->index = static_cast<int>(i);
+    n->stamp_seconds = trajectory[i].stamp_seconds;
+    n->pose = trajectory[i].pose;
+    n->parent = std::move(node);
+    node = std::move(n);
+    resumed_poses_.push_back(trajectory[i].pose);
+  }
+  resumed_newest_ = node;
+  newest_node_ = node;
+  resumed_map_from_robot_ = latest_map_from_robot;
+  live_grid_ = grid;
+  statistics_.scans = scans;
+  statistics_.processed = static_cast<int>(trajectory.size());
+  first_position_meters_ = trajectory.front().pose.translation();
+  last_scan_stamp_seconds_ = trajectory.back().stamp_seconds;
+  latest_node_from_robot_ = trajectory.back().pose.inverse() * latest_map_from_robot;
+  return Status::Ok();
+}
+
+std::vector<Rigid2> GraphSlam::BestTrajectory() const {
+  std::vector<Rigid2> poses = resumed_poses_;
+  poses.insert(poses.end(), graph_.poses().begin(), graph_.poses().end());
+  return poses;
+}
+
 std::shared_ptr<const TrajectoryNode> GraphSlam::LiveNode(int node, std::shared_ptr<const TrajectoryNode> parent) const {
   auto n = std::make_shared<TrajectoryNode>();
-  n->index = node;
+  n->index = resumed_count() + node;
   n->stamp_seconds = nodes_[node].stamp_seconds;
   n->pose = graph_.poses()[node];
   n->scan = nodes_[node].scan;
@@ -383,7 +430,7 @@ void GraphSlam::AppendLiveNode(int node) {
 }
 
 void GraphSlam::RebuildLiveNodes() {
-  newest_node_.reset();
+  newest_node_ = resumed_newest_;
   for (int i = 0; i < static_cast<int>(nodes_.size()); ++i) newest_node_ = LiveNode(i, newest_node_);
 }
 
@@ -508,7 +555,7 @@ bool GraphSlam::OptimizeGraph(bool force_redraw) {
   auto job = std::make_shared<Optimization>();
   job->graph = graph_;
   if (keep_live_map_) {
-    job->grid = OccupancyGrid(options_.resolution_meters);
+    job->grid = BaseGrid();
     job->insertion = insertion_;
     for (const Node& n : nodes_) job->scans.push_back(n.scan);
     job->drawn_poses = drawn_poses_;
@@ -568,7 +615,7 @@ void GraphSlam::Finish() {
 }
 
 OccupancyGrid GraphSlam::Map() const {
-  OccupancyGrid grid(options_.resolution_meters);
+  OccupancyGrid grid = BaseGrid();
   for (std::size_t i = 0; i < nodes_.size(); ++i) InsertScan(*nodes_[i].scan, graph_.poses()[i], insertion_, &grid);
   return grid;
 }

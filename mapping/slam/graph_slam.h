@@ -64,10 +64,21 @@ class GraphSlam {
                          const NodeReadings& readings = {});
   void RestartOdometry() { odometry_restarted_ = true; }
 
+  // Restarts on a saved map (crash recovery), as RbpfSlam::Resume: the saved readings keep no
+  // scans, so they stay where they were saved — the saved grid under everything drawn, the
+  // saved trajectory before every new reading — and only what is mapped from now on is
+  // optimised. The first new reading stands at `latest_map_from_robot` (where the last scan put
+  // the robot) and is matched on the saved grid, as are the readings after it until the front
+  // end's own map of `local_map_nodes` readings is full. Only before the first scan;
+  // `trajectory` must not be empty.
+  Status Resume(const OccupancyGrid& grid, const std::vector<RbpfSlam::SavedNode>& trajectory,
+                const Rigid2& latest_map_from_robot, int scans);
+
   const GraphSlamStatistics& statistics() const { return statistics_; }
-  int latest_node_index() const { return static_cast<int>(nodes_.size()) - 1; }
+  // Node indices count the resumed readings first.
+  int latest_node_index() const { return resumed_count() + static_cast<int>(nodes_.size()) - 1; }
   const Rigid2& latest_node_from_robot() const { return latest_node_from_robot_; }
-  int last_processed_node_index() const { return static_cast<int>(nodes_.size()) - 1; }
+  int last_processed_node_index() const { return latest_node_index(); }
   const Rigid2& odometry_at_last_processed_node() const { return odometry_at_node_; }
 
   // Closes what loops the last readings still can and optimises once more, here and now.
@@ -79,8 +90,8 @@ class GraphSlam {
   const OccupancyGrid& grid() const { return live_grid_; }
   const std::shared_ptr<const TrajectoryNode>& newest_node() const { return newest_node_; }
   bool optimization_in_flight() const { return in_flight_ != nullptr; }
-  // Poses of the processed readings, corrected, by node index.
-  std::vector<Rigid2> BestTrajectory() const { return graph_.poses(); }
+  // Poses of the processed readings, corrected, by node index (a resumed map's first).
+  std::vector<Rigid2> BestTrajectory() const;
   // The occupancy grid drawn from every reading at its corrected pose.
   OccupancyGrid Map() const;
 
@@ -129,6 +140,9 @@ class GraphSlam {
   std::shared_ptr<const TrajectoryNode> LiveNode(int node, std::shared_ptr<const TrajectoryNode> parent) const;
   void AppendLiveNode(int node);
   void RebuildLiveNodes();
+  int resumed_count() const { return static_cast<int>(resumed_poses_.size()); }
+  // The grid every drawing starts from: the saved one when resumed, else empty.
+  OccupancyGrid BaseGrid() const { return resumed_grid_ ? *resumed_grid_ : OccupancyGrid(options_.resolution_meters); }
 
   SlamOptions options_;
   ParallelFor parallel_;
@@ -180,6 +194,12 @@ class GraphSlam {
   int closures_since_optimization_ = 0;
   int last_optimized_node_ = 0;
   double scan_bytes_ = 0.0;
+  // A resumed map (Resume): its grid, its readings' poses and their chain of nodes (no scans),
+  // and where the first new reading stands.
+  std::optional<OccupancyGrid> resumed_grid_;
+  std::vector<Rigid2> resumed_poses_;
+  std::shared_ptr<const TrajectoryNode> resumed_newest_;
+  Rigid2 resumed_map_from_robot_;
 };
 
 }  // namespace richmap

@@ -51,6 +51,11 @@ bool SameOccupancy(const OccupancyCell& x, const OccupancyCell& y) {
   return x.hits == y.hits && x.visits == y.visits && x.hit_sum_x == y.hit_sum_x && x.hit_sum_y == y.hit_sum_y;
 }
 
+bool SameTemperature(const TemperatureCell& x, const TemperatureCell& y) {
+  return x.celsius == y.celsius && x.count == y.count && x.last_stamp_seconds == y.last_stamp_seconds &&
+         x.ring_head == y.ring_head && x.recent == y.recent;
+}
+
 // One mapped warehouse for the tests that need a real map: 45 simulated seconds.
 struct Mapped {
   sim::SimulatorOptions sim_options = SimOptions();
@@ -94,10 +99,7 @@ TEST_CASE("A saved state reads back exactly as it was written", "[server][state]
     CHECK(b.trajectory[i].pose.theta_radians == a.trajectory[i].pose.theta_radians);
   }
   CHECK(CellsThatDiffer(a.occupancy, b.occupancy, SameOccupancy) == 0);
-  CHECK(CellsThatDiffer(a.temperature, b.temperature, [](const TemperatureCell& x, const TemperatureCell& y) {
-          return x.celsius == y.celsius && x.count == y.count && x.last_stamp_seconds == y.last_stamp_seconds &&
-                 x.ring_head == y.ring_head && x.recent == y.recent;
-        }) == 0);
+  CHECK(CellsThatDiffer(a.temperature, b.temperature, SameTemperature) == 0);
   CHECK(CellsThatDiffer(a.objects, b.objects, [](const ObjectCell& x, const ObjectCell& y) {
           return x.hits == y.hits && x.observations == y.observations && x.object_class == y.object_class;
         }) == 0);
@@ -262,9 +264,15 @@ TEST_CASE("The writer saves the snapshot it is given, and only once while it doe
 TEST_CASE("A mapper resumed from a saved map goes on mapping where it stood", "[server][state][integration]") {
   // One run maps the warehouse for 90 s. At 45 s its map is saved; a second mapper resumes
   // from the saved bytes and is fed what the robot sensed from then on (the world went on).
+  // Either back end: the graph's saved readings keep no scans, so it optimises only what it
+  // maps after the restart, on the saved map.
+  const SlamBackend backend = GENERATE(SlamBackend::kRbpf, SlamBackend::kGraph);
+  INFO((backend == SlamBackend::kGraph ? "graph" : "rbpf"));
   const sim::SimulatorOptions sim_options = SimOptions();
   sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), sim_options, 3);
-  RichMapper original(MapperOptions(sim_options));
+  RichMapperOptions mapper_options = MapperOptions(sim_options);
+  mapper_options.backend = backend;
+  RichMapper original(mapper_options);
   std::optional<RichMapper> resumed;
   std::vector<int> saved_ids;
   while (simulator.now_seconds() < 90.0) {
@@ -276,16 +284,20 @@ TEST_CASE("A mapper resumed from a saved map goes on mapping where it stood", "[
       StatusOr<SavedState> saved = DecodeState(EncodeState(StateOfSnapshot(Published(original, 1), {})), "s.rms");
       INFO(saved.status().message());
       REQUIRE(saved.ok());
-      resumed.emplace(MapperOptions(sim_options));
+      resumed.emplace(mapper_options);
       REQUIRE(resumed->Resume(saved->map).ok());
       CHECK_FALSE(resumed->Resume(saved->map).ok());  // once only
-      CHECK(CellsThatDiffer(resumed->best().grid, original.best().grid, SameOccupancy) == 0);
+      CHECK(CellsThatDiffer(resumed->occupancy(), original.occupancy(), SameOccupancy) == 0);
+      CHECK(resumed->trajectory().size() == original.trajectory().size());
+      CHECK(CellsThatDiffer(resumed->temperature(), original.temperature(), SameTemperature) == 0);
       CHECK(resumed->instances().size() == original.instances().size());
       for (const ObjectInstance& o : original.instances()) saved_ids.push_back(o.id);
     }
   }
   REQUIRE(resumed);
-  REQUIRE(resumed->slam().statistics().processed > original.slam().statistics().processed / 2 + 20);
+  REQUIRE(resumed->processed() > original.processed() / 2 + 20);
+  // The path shown goes on from the saved one.
+  CHECK(resumed->trajectory().size() == static_cast<std::size_t>(resumed->processed()));
   // Where the two think the robot is now: the same, to a few centimetres and a degree.
   const Rigid2 difference = original.latest_pose().inverse() * resumed->latest_pose();
   INFO("resumed - original: " << difference.x_meters << ", " << difference.y_meters << " m, "
@@ -301,8 +313,8 @@ TEST_CASE("A mapper resumed from a saved map goes on mapping where it stood", "[
   CHECK(kept >= static_cast<int>(saved_ids.size()) - 1);
   // The walls seen after the save land on the walls the original mapped.
   int agree = 0, occupied = 0;
-  const OccupancyGrid& a = original.best().grid;
-  const OccupancyGrid& b = resumed->best().grid;
+  const OccupancyGrid& a = original.occupancy();
+  const OccupancyGrid& b = resumed->occupancy();
   const Eigen::Vector2i t0 = b.min_tile(), t1 = b.min_tile() + b.tile_count();
   for (int y = t0.y() * 64; y < t1.y() * 64; ++y) {
     for (int x = t0.x() * 64; x < t1.x() * 64; ++x) {
