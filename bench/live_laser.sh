@@ -63,5 +63,5 @@ print(f"live: {n} poses matched to sent scans; source {src['messages']} scans, {
 PY
 echo "live wall time: $(python3 -c "print(round($end - $start, 1))") s"
 echo "live:    $("$richmap" eval --trajectory "$work/live-logtime.traj" --relations "$relations" --max-dt 0.015 | python3 -c 'import json,sys; r=json.load(sys.stdin)["relations"]; print(r["used"], "relations, translation", round(r["translation_meters"]["mean"],4), "+-", round(r["translation_meters"]["std"],4), "m, rotation", round(r["rotation_degrees"]["mean"],2), "deg")')"
-"$richmap" slam --log "$log" --no-odometry --out-trajectory "$work/offline.traj" >/dev/null 2>&1
+"$richmap" slam --backend rbpf --log "$log" --no-odometry --out-trajectory "$work/offline.traj" >/dev/null 2>&1
 echo "offline: $("$richmap" eval --trajectory "$work/offline.traj" --relations "$relations" --max-dt 0.015 | python3 -c 'import json,sys; r=json.load(sys.stdin)["relations"]; print(r["used"], "relations, translation", round(r["translation_meters"]["mean"],4), "+-", round(r["translation_meters"]["std"],4), "m, rotation", round(r["rotation_degrees"]["mean"],2), "deg")')"

@@ -47,7 +47,10 @@ int RunMap(const std::vector<std::string>& args) {
   flags.Double("fov-degrees", 180.0, "field of view of FLASER/RLASER scans");
   flags.Bool("strict", "stop at the first malformed log line instead of skipping it");
   AddSlamConfigFlag(&flags);
-  AddBackendFlag(&flags);
+  // The filter, as serve: a session serve --record wrote replays here to the very map the
+  // live one was, which a live graph (optimisations landing when their thread is done) cannot
+  // promise (docs/slam-graph.md, "Which back end by default").
+  AddBackendFlag(&flags, "rbpf");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
 
   RichMapperOptions options;

@@ -172,7 +172,9 @@ int RunServe(const std::vector<std::string>& args) {
   flags.String("webui", RICHMAP_WEBUI_DIR, "folder of the console's static files");
   flags.Int("particles", 30, "SLAM particles");
   AddSlamConfigFlag(&flags);
-  AddBackendFlag(&flags);
+  // The filter: a recorded session replays to the same map (docs/slam-graph.md, "Which back
+  // end by default").
+  AddBackendFlag(&flags, "rbpf");
   flags.Double("tile-rate", 5.0, "map tile updates per second to each viewer (coalesced)");
   flags.Double("thermal-min", 0.0, "thermal feed palette: C at the cold end");
   flags.Double("thermal-max", 150.0, "thermal feed palette: C at the hot end");

@@ -335,9 +335,10 @@ int MapLog(Slam& slam, const Flags& flags, const SlamOptions& options, const car
   } else {
     std::fprintf(stderr,
                  "slam: %d scans, %d processed, %d rejected; %d loop closures of %d searches (%d matches too far from the "
-                 "estimate for its uncertainty), %d optimisations; %.1f s of "
+                 "estimate for its uncertainty, %d blind along a corridor), %d optimisations; %.1f s of "
                  "data in %.1f s wall (%.1fx real time) on %d threads; peak memory %.0f MB\n",
-                 st.scans, st.processed, st.rejected, st.loop_closures, st.loop_searches, st.loop_inconsistent, st.optimizations, data_seconds, wall,
+                 st.scans, st.processed, st.rejected, st.loop_closures, st.loop_searches, st.loop_inconsistent, st.loop_degenerate,
+                 st.optimizations, data_seconds, wall,
                  data_seconds / std::max(wall, 1e-9), pool.size(), PeakMemoryMegabytes());
   }
   return 0;
@@ -347,13 +348,16 @@ int MapLog(Slam& slam, const Flags& flags, const SlamOptions& options, const car
 
 int RunSlam(const std::vector<std::string>& args) {
   Flags flags("slam",
-              "Maps a CARMEN log offline with the RBPF (GMapping's algorithm with the improved proposal),\n"
-              "with or without odometry. Writes the best particle's final trajectory — one pose per scan of the\n"
-              "log, processed or not, and one per ODOM stamp when the log has odometry — and its map as\n"
-              "PGM + YAML (ROS map_server) and PNG.");
+              "Maps a CARMEN log offline, with or without odometry: by default with the graph back end (scan-to-map\n"
+              "matching, loop closures, a pose graph), or with the RBPF (--backend rbpf: GMapping's algorithm with\n"
+              "the improved proposal). Writes the final trajectory — one pose per scan of the log, processed or\n"
+              "not, and one per ODOM stamp when the log has odometry — and its map as PGM + YAML (ROS map_server)\n"
+              "and PNG.");
   flags.String("log", "", "CARMEN log (plain or .gz); required but with --print-slam-config");
   flags.Bool("no-odometry", "ignore odometry: a correlative scan-to-map search gives the motion prior");
-  AddBackendFlag(&flags, /*offer_filter_then_graph=*/true);
+  // The graph: ahead of the filter's worst seed on CSAIL, Intel and Intel laser only, the
+  // same on every run, and 2-8 times faster (docs/slam-graph.md, "Which back end by default").
+  AddBackendFlag(&flags, "graph", /*offer_filter_then_graph=*/true);
   flags.Int("particles", 30, "number of particles (rbpf)");
   flags.Int("seed", 1, "random seed");
   flags.Int("threads", 0, "worker threads (0 = one per core)");
@@ -364,9 +368,10 @@ int RunSlam(const std::vector<std::string>& args) {
   flags.String("out-map", "", "write PREFIX.pgm, PREFIX.yaml, PREFIX.png");
   flags.String("plot", "", "write a PNG of the trajectory (blue) over the map");
   flags.String("reference", "", "with --plot: a reference trajectory (t x y theta) drawn in red, SE(2)-aligned");
-  flags.String("out-diversity", "", "write, per processed scan, Neff, whether it resampled and the distinct ancestors "
-               "10, 50 and 200 readings back (CSV)");
-  flags.String("plot-diversity", "", "write an SVG of Neff / N and the distinct ancestors 50 readings back / N per processed scan");
+  flags.String("out-diversity", "", "with --backend rbpf: write, per processed scan, Neff, whether it resampled and the "
+               "distinct ancestors 10, 50 and 200 readings back (CSV)");
+  flags.String("plot-diversity", "", "with --backend rbpf: write an SVG of Neff / N and the distinct ancestors 50 readings back / N "
+               "per processed scan");
   AddSlamConfigFlag(&flags);
   flags.Bool("print-slam-config", "print every SLAM option (with --slam-config and the flags applied) as JSON and exit");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
@@ -395,6 +400,10 @@ int RunSlam(const std::vector<std::string>& args) {
   }
   if (flags.GetString("log").empty()) {
     std::cerr << "slam: --log is required\n";
+    return 2;
+  }
+  if (flags.GetString("backend") != "rbpf" && (!flags.GetString("out-diversity").empty() || !flags.GetString("plot-diversity").empty())) {
+    std::cerr << "slam: --out-diversity and --plot-diversity describe the particle set: they need --backend rbpf\n";
     return 2;
   }
   carmen::ReaderOptions reader_options;

@@ -98,6 +98,7 @@ void Fields(B& b, SlamOptions* o) {
     g.Bind("loop_confirm_meters", &o->graph.loop_confirm_meters);
     g.Bind("loop_confirm_radians", &o->graph.loop_confirm_radians);
     g.Bind("loop_max_squared_mahalanobis", &o->graph.loop_max_squared_mahalanobis);
+    g.Bind("loop_refuse_degenerate_with_odometry", &o->graph.loop_refuse_degenerate_with_odometry);
     g.Bind("loop_sigma_meters", &o->graph.loop_sigma_meters);
     g.Bind("loop_sigma_radians", &o->graph.loop_sigma_radians);
     g.Bind("loop_robust_scale", &o->graph.loop_robust_scale);
@@ -181,12 +182,12 @@ StatusOr<SlamOptions> SlamOptionsFromFlags(const Flags& flags, SlamOptions base,
   return base;
 }
 
-void AddBackendFlag(Flags* flags, bool offer_filter_then_graph) {
+void AddBackendFlag(Flags* flags, const std::string& default_backend, bool offer_filter_then_graph) {
   std::string help =
       "rbpf: the particle filter (GMapping's algorithm); graph: one trajectory, scan-to-map matching and loop "
       "closures optimised as a pose graph (docs/slam-graph.md)";
   if (offer_filter_then_graph) help += "; rbpf+graph: the filter, then the graph with the filter's trajectory as odometry";
-  flags->String("backend", "rbpf", help);
+  flags->String("backend", default_backend, help);
 }
 
 StatusOr<SlamBackend> BackendFromFlags(const Flags& flags) {

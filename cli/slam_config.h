@@ -32,9 +32,9 @@ void AddSlamConfigFlag(Flags* flags);
 StatusOr<SlamOptions> SlamOptionsFromFlags(const Flags& flags, SlamOptions base, const std::vector<std::string>& flag_names,
                                            const std::function<void(const std::string&, SlamOptions*)>& apply);
 
-// Declares --backend rbpf|graph (default: rbpf; `slam` also offers rbpf+graph), and reads
-// rbpf or graph.
-void AddBackendFlag(Flags* flags, bool offer_filter_then_graph = false);
+// Declares --backend rbpf|graph with `default_backend` (`slam` also offers rbpf+graph), and
+// reads rbpf or graph.
+void AddBackendFlag(Flags* flags, const std::string& default_backend, bool offer_filter_then_graph = false);
 StatusOr<SlamBackend> BackendFromFlags(const Flags& flags);
 
 }  // namespace richmap::cli

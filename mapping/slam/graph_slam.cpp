@@ -476,8 +476,24 @@ void GraphSlam::TryLoopClosure(int node, const PreparedScan& prepared) {
   edge.from = nearest;
   edge.to = node;
   edge.from_to = poses[nearest].inverse() * refined.pose;
-  edge.information = ShapedInformation(MatchHessian(matcher_, neighbourhood, prepared, refined.pose),
-                                       refined.pose.theta_radians, g.loop_sigma_meters, g.loop_sigma_radians,
+  const Eigen::Matrix3d loop_hessian = MatchHessian(matcher_, neighbourhood, prepared, refined.pose);
+  // With odometry, a closure whose match cannot tell where along some direction the reading is
+  // (its weakest sigma past weakest_sigma_meters: a plain corridor) is not taken. The match
+  // then lands anywhere in the window along the corridor, and its confirmation repeats the same
+  // bias; at weakest_sigma_meters it outvoted the wheels, which know that direction. On the
+  // corridor world (40 m, no far wall) they stretched the corridor by a metre: ATE 0.34-0.38 m,
+  // 0.08-0.11 m without. Without odometry such a closure is the only word along the corridor
+  // besides the speed, and is kept (Intel laser only: 0.098 m with, 0.271 m without).
+  if (options_.use_odometry && g.loop_refuse_degenerate_with_odometry) {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> held(loop_hessian.topLeftCorner<2, 2>());
+    const double firm = held.eigenvalues()(1);
+    const double floor = (g.loop_sigma_meters / g.weakest_sigma_meters) * (g.loop_sigma_meters / g.weakest_sigma_meters);
+    if (!(firm > 0.0) || held.eigenvalues()(0) / firm < floor) {
+      ++statistics_.loop_degenerate;
+      return;
+    }
+  }
+  edge.information = ShapedInformation(loop_hessian, refined.pose.theta_radians, g.loop_sigma_meters, g.loop_sigma_radians,
                                        g.weakest_sigma_meters);
   edge.robust_scale = g.loop_robust_scale;
   // Where the graph has the reading and where the match puts it must be within what the

@@ -42,6 +42,7 @@ struct GraphSlamStatistics {
   int loop_searches = 0;       // older neighbourhoods searched for the new scan
   int loop_closures = 0;       // searches that became an edge (confirmed by the next)
   int loop_inconsistent = 0;   // matches refused: farther from the estimate than its uncertainty allows
+  int loop_degenerate = 0;     // with odometry, matches refused: blind along a direction (a plain corridor)
   int optimizations = 0;
   double map_megabytes = 0.0;  // the scans kept for drawing and loop closure
 };

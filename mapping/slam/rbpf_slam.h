@@ -99,6 +99,10 @@ struct GraphSlamOptions {
   // as the right one, and its confirmation repeats; only the distance tells them apart.
   // 0: no such check.
   double loop_max_squared_mahalanobis = 25.0;
+  // With odometry, a closure whose match holds some direction more loosely than
+  // weakest_sigma_meters (a plain corridor) is refused: the wheels know that direction better
+  // than a match that lands anywhere along the corridor (GraphSlam::TryLoopClosure).
+  bool loop_refuse_degenerate_with_odometry = true;
   // What one closure is worth, and its Cauchy scale in standard deviations: a closure that
   // disagrees with the rest by more is outvoted instead of folding the map.
   double loop_sigma_meters = 0.05;

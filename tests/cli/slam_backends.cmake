@@ -1,6 +1,6 @@
 # `richmap slam` on each back end (rbpf, graph, rbpf+graph) and `richmap map --backend graph`, end
-# to end on a simulated warehouse log: each trajectory scored against the truth, an unknown back
-# end refused naming it.
+# to end on a simulated warehouse log: each trajectory scored against the truth, the default
+# (graph) checked, an unknown back end refused naming it.
 file(MAKE_DIRECTORY "${OUT}")
 execute_process(COMMAND "${RICHMAP}" sim --world warehouse --duration 40 --laser-only --seed 3
                         --out-log "${OUT}/w.log" --out-truth "${OUT}/w.truth"
@@ -28,6 +28,24 @@ foreach(backend rbpf graph rbpf+graph)
     message(FATAL_ERROR "slam --backend ${backend}: ATE RMSE ${rmse} m over ${matched} poses")
   endif()
 endforeach()
+
+# slam's default is the graph (the same trajectory, to the byte); the diversity outputs, which
+# describe the particle set, are refused without the filter.
+execute_process(COMMAND "${RICHMAP}" slam --log "${OUT}/w.log" --out-trajectory "${OUT}/default.traj"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "richmap slam with the default back end failed (${rc}): ${err}")
+endif()
+file(READ "${OUT}/default.traj" default_trajectory)
+file(READ "${OUT}/graph.traj" graph_trajectory)
+if(NOT default_trajectory STREQUAL graph_trajectory)
+  message(FATAL_ERROR "richmap slam without --backend did not map with the graph")
+endif()
+execute_process(COMMAND "${RICHMAP}" slam --log "${OUT}/w.log" --out-diversity "${OUT}/d.csv"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "need --backend rbpf")
+  message(FATAL_ERROR "slam --out-diversity with the graph: exit ${rc}, '${err}'")
+endif()
 
 execute_process(COMMAND "${RICHMAP}" map --backend graph --log "${OUT}/w.log" --out-map "${OUT}/m"
                 RESULT_VARIABLE rc ERROR_VARIABLE err)

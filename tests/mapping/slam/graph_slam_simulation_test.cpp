@@ -115,6 +115,19 @@ TEST_CASE("Graph SLAM without odometry finds a turn its stamps understate", "[ma
   }
 }
 
+// The corridor world: 40 m, 2.5 m wide, its east end a glass door the laser sees through. Driving
+// back down it, every closure matches the corridor's walls, which fit anywhere along it: taken,
+// they stretched the corridor by a metre (ATE 0.34-0.38 m over sim seeds 2 and 3); with
+// odometry such closures are refused and the wheels keep its length.
+TEST_CASE("Graph SLAM with odometry refuses closures blind along a corridor and keeps its length",
+          "[mapping][slam][graph][integration]") {
+  const GraphRun run = MapWorld("corridor", /*with_odometry=*/true, 150.0, /*close_loops=*/true);
+  INFO("ATE RMSE " << run.absolute.rmse_meters << " m, " << run.statistics.loop_closures << " closures, "
+                   << run.statistics.loop_degenerate << " refused as blind along the corridor");
+  CHECK(run.statistics.loop_degenerate > 0);
+  CHECK(run.absolute.rmse_meters < 0.2);
+}
+
 TEST_CASE("Graph SLAM with odometry maps the warehouse to centimetres", "[mapping][slam][graph][integration]") {
   const GraphRun run = MapWorld("warehouse", /*with_odometry=*/true, 120.0, /*close_loops=*/true);
   INFO("ATE RMSE " << run.absolute.rmse_meters << " m, " << run.statistics.loop_closures << " closures");
