@@ -12,22 +12,22 @@ TEST_CASE("ApiRouter serves status JSON, static files, and refuses traversal", "
   dir.Write("index.html", "<html>console</html>");
   ApiRouter router(StaticFiles(dir.File("")), [] { return nlohmann::json{{"ok", true}}; });
 
-  HttpResponse status = router.Handle({"GET", "/api/v1/status", ""});
+  HttpResponse status = router.Handle({"GET", "/api/v1/status", "", {}});
   CHECK(status.status == 200);
   CHECK(nlohmann::json::parse(status.body)["ok"] == true);
 
-  HttpResponse index = router.Handle({"GET", "/", ""});
+  HttpResponse index = router.Handle({"GET", "/", "", {}});
   CHECK(index.status == 200);
   CHECK(index.content_type == "text/html; charset=utf-8");
   CHECK(index.body == "<html>console</html>");
-  CHECK(router.Handle({"GET", "/index.html?x=1", ""}).status == 200);
+  CHECK(router.Handle({"GET", "/index.html?x=1", "", {}}).status == 200);
 
-  CHECK(router.Handle({"GET", "/../../etc/passwd", ""}).status == 400);
-  CHECK(router.Handle({"GET", "/%2e%2e/etc/passwd", ""}).status == 400);
-  CHECK(router.Handle({"GET", "/missing.js", ""}).status == 404);
-  CHECK(router.Handle({"POST", "/api/v1/status", ""}).status == 405);
-  CHECK(router.Handle({"DELETE", "/index.html", ""}).status == 405);
-  HttpResponse unknown = router.Handle({"GET", "/api/v1/nothing", ""});
+  CHECK(router.Handle({"GET", "/../../etc/passwd", "", {}}).status == 400);
+  CHECK(router.Handle({"GET", "/%2e%2e/etc/passwd", "", {}}).status == 400);
+  CHECK(router.Handle({"GET", "/missing.js", "", {}}).status == 404);
+  CHECK(router.Handle({"POST", "/api/v1/status", "", {}}).status == 405);
+  CHECK(router.Handle({"DELETE", "/index.html", "", {}}).status == 405);
+  HttpResponse unknown = router.Handle({"GET", "/api/v1/nothing", "", {}});
   CHECK(unknown.status == 404);
   CHECK_THAT(unknown.body, Catch::Contains("/api/v1/nothing"));
 }
@@ -42,7 +42,7 @@ TEST_CASE("The map endpoints export the snapshot to scale, and refuse before the
   testing::TempDir dir;
   SnapshotPtr current;
   ApiRouter router(StaticFiles(dir.File("")), [] { return nlohmann::json::object(); }, [&] { return current; });
-  CHECK(router.Handle({"GET", "/api/v1/map", ""}).status == 503);
+  CHECK(router.Handle({"GET", "/api/v1/map", "", {}}).status == 503);
 
   auto snapshot = std::make_shared<MapSnapshot>();
   LaserScan scan;
@@ -59,28 +59,28 @@ TEST_CASE("The map endpoints export the snapshot to scale, and refuse before the
   snapshot->objects = {cylinder};
   current = snapshot;
 
-  const HttpResponse meta = router.Handle({"GET", "/api/v1/map", ""});
+  const HttpResponse meta = router.Handle({"GET", "/api/v1/map", "", {}});
   REQUIRE(meta.status == 200);
   const auto j = nlohmann::json::parse(meta.body);
   CHECK(j["version"] == 4);
   CHECK(j["resolution_meters"] == Approx(0.05));
   CHECK(j["width_cells"].get<int>() % 64 == 0);  // whole storage tiles
 
-  const HttpResponse png = router.Handle({"GET", "/api/v1/map/occupancy.png", ""});
+  const HttpResponse png = router.Handle({"GET", "/api/v1/map/occupancy.png", "", {}});
   REQUIRE(png.status == 200);
   CHECK(png.content_type == "image/png");
   CHECK(png.body.substr(1, 3) == "PNG");
-  const HttpResponse pgm = router.Handle({"GET", "/api/v1/map/occupancy.pgm", ""});
+  const HttpResponse pgm = router.Handle({"GET", "/api/v1/map/occupancy.pgm", "", {}});
   CHECK(pgm.body.substr(0, 2) == "P5");
-  CHECK_THAT(router.Handle({"GET", "/api/v1/map/occupancy.yaml", ""}).body, Catch::Contains("resolution: 0.05"));
-  const auto trajectory = nlohmann::json::parse(router.Handle({"GET", "/api/v1/trajectory", ""}).body);
+  CHECK_THAT(router.Handle({"GET", "/api/v1/map/occupancy.yaml", "", {}}).body, Catch::Contains("resolution: 0.05"));
+  const auto trajectory = nlohmann::json::parse(router.Handle({"GET", "/api/v1/trajectory", "", {}}).body);
   CHECK(trajectory["poses"].size() == 2);
-  const auto objects = nlohmann::json::parse(router.Handle({"GET", "/api/v1/objects", ""}).body);
+  const auto objects = nlohmann::json::parse(router.Handle({"GET", "/api/v1/objects", "", {}}).body);
   REQUIRE(objects["objects"].size() == 1);
   CHECK(objects["objects"][0]["class"] == "gas_cylinder");
   CHECK(objects["objects"][0]["x_meters"] == 2.0);
-  CHECK(router.Handle({"GET", "/api/v1/map/secrets.txt", ""}).status == 404);
-  CHECK(router.Handle({"POST", "/api/v1/map", ""}).status == 405);
+  CHECK(router.Handle({"GET", "/api/v1/map/secrets.txt", "", {}}).status == 404);
+  CHECK(router.Handle({"POST", "/api/v1/map", "", {}}).status == 405);
 }
 
 }  // namespace
@@ -100,13 +100,13 @@ TEST_CASE("With a commander token, exporting plans needs it, reading does not", 
   SnapshotPtr current = snapshot;
   ApiRouter router(StaticFiles(dir.File("")), [] { return nlohmann::json::object(); }, [&] { return current; },
                    AccessPolicy{"s3cret"});
-  CHECK(router.Handle({"GET", "/api/v1/map/occupancy.png", ""}).status == 403);
-  CHECK(router.Handle({"GET", "/api/v1/map/occupancy.png?token=s3cret", ""}).status == 200);
-  HttpRequest bearer{"GET", "/api/v1/map/occupancy.pgm", ""};
+  CHECK(router.Handle({"GET", "/api/v1/map/occupancy.png", "", {}}).status == 403);
+  CHECK(router.Handle({"GET", "/api/v1/map/occupancy.png?token=s3cret", "", {}}).status == 200);
+  HttpRequest bearer{"GET", "/api/v1/map/occupancy.pgm", "", {}};
   bearer.headers = {{"Authorization", "Bearer s3cret"}};
   CHECK(router.Handle(bearer).status == 200);
-  CHECK(router.Handle({"GET", "/api/v1/status", ""}).status == 200);
-  CHECK(router.Handle({"GET", "/api/v1/objects", ""}).status == 200);
+  CHECK(router.Handle({"GET", "/api/v1/status", "", {}}).status == 200);
+  CHECK(router.Handle({"GET", "/api/v1/objects", "", {}}).status == 200);
 }
 
 }  // namespace

@@ -185,7 +185,7 @@ TEST_CASE("TrajectoryLayers inserts only the new node while the trajectory grows
   layers.Follow(c);
   CHECK(layers.rebuilds() == 1);  // only the first
   const TemperatureGrid replayed = BuildTemperatureLayer(c.get(), 0.05, {});
-  for (const Eigen::Vector2d p : {Eigen::Vector2d(1.01, 0.01), Eigen::Vector2d(1.51, 0.01)}) {
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(1.01, 0.01), Eigen::Vector2d(1.51, 0.01)}) {
     CHECK(layers.temperature().Get(layers.temperature().CellOf(p)).celsius == replayed.Get(replayed.CellOf(p)).celsius);
   }
   CHECK(layers.objects().Get(layers.objects().CellOf({1.51, 0.51})).hits ==
