@@ -15,6 +15,7 @@
 #include "cli/fusion_flags.h"
 #include "cli/file_text.h"
 #include "cli/map_output.h"
+#include "cli/odometry_motion.h"
 #include "mapping/grid/hot_zones.h"
 #include "cli/peak_memory.h"
 #include "cli/slam_config.h"
@@ -104,6 +105,12 @@ int RunMap(const std::vector<std::string>& args) {
   if (!reader.ok()) {
     std::cerr << "map: " << reader.status().message() << "\n";
     return 1;
+  }
+
+  // A log without odometry (cli/odometry_motion.h) is mapped with the laser alone.
+  if (options.slam.use_odometry && !flags.WasGiven("no-odometry") && !LogOdometryMoves(log_path, reader_options)) {
+    std::cerr << "map: " << log_path << NoOdometryNotice();
+    options.slam.use_odometry = false;
   }
 
   ThreadPool pool(static_cast<int>(flags.GetInt("threads")));

@@ -17,6 +17,7 @@
 #include "cli/detection_worker.h"
 #include "cli/fusion_flags.h"
 #include "cli/flags.h"
+#include "cli/odometry_motion.h"
 #include "cli/robot_config.h"
 #include "cli/slam_config.h"
 #include "cli/stop_signals.h"
@@ -279,6 +280,11 @@ int RunServe(const std::vector<std::string>& args) {
     if (Status s = replay.Validate(); !s.ok()) {
       std::cerr << "serve: " << s.message() << "\n";
       return 2;
+    }
+    // A log without odometry is replayed into the laser-only prior (cli/odometry_motion.h).
+    if (!laser_only && !LogOdometryMoves(replay.path, replay.reader)) {
+      std::cerr << "serve: " << replay.path << NoOdometryNotice();
+      laser_only = true;
     }
     auto owned = std::make_unique<carmen::ReplaySource>(replay);
     replay_source = owned.get();

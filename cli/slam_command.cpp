@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "cli/file_text.h"
 #include "cli/flags.h"
+#include "cli/odometry_motion.h"
 #include "cli/slam_config.h"
 #include "cli/peak_memory.h"
 #include "mapping/evaluation/trajectory_metrics.h"
@@ -416,6 +417,15 @@ int RunSlam(const std::vector<std::string>& args) {
     return 1;
   }
   for (const auto& e : log->errors) std::cerr << "slam: skipped " << e << "\n";
+  // A log without odometry (no ODOM lines, every laser pose the same, as a robot without wheel
+  // encoders records) would leave the robot standing at its first scan: the laser-only prior
+  // maps it instead, as --no-odometry would.
+  OdometryMotion odometry_motion;
+  for (const SensorMessage& m : log->messages) odometry_motion.See(m);
+  if (options.use_odometry && !flags.WasGiven("no-odometry") && !odometry_motion.moved()) {
+    std::cerr << "slam: " << flags.GetString("log") << NoOdometryNotice();
+    options.use_odometry = false;
+  }
 
   ThreadPool pool(static_cast<int>(flags.GetInt("threads")));
   const ParallelFor parallel = [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); };

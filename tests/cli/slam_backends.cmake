@@ -47,6 +47,32 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "need --backend rbpf")
   message(FATAL_ERROR "slam --out-diversity with the graph: exit ${rc}, '${err}'")
 endif()
 
+# A log with no odometry (no ODOM lines, every laser pose zeroed) is mapped with the laser alone
+# by slam and map without --no-odometry; before, the robot stood at its first scan.
+execute_process(COMMAND "${RICHMAP}" sim --world warehouse --duration 20 --laser-only --no-odometry --seed 4
+                        --out-log "${OUT}/n.log" --out-truth "${OUT}/n.truth"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "richmap sim --no-odometry failed (${rc}): ${err}")
+endif()
+execute_process(COMMAND "${RICHMAP}" slam --log "${OUT}/n.log" --out-trajectory "${OUT}/n.traj"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err MATCHES "has no odometry .*mapping with the laser alone")
+  message(FATAL_ERROR "slam on a log without odometry: exit ${rc}, '${err}'")
+endif()
+execute_process(COMMAND "${RICHMAP}" eval --trajectory "${OUT}/n.traj" --truth "${OUT}/n.truth" --max-dt 0.001
+                RESULT_VARIABLE rc OUTPUT_VARIABLE json)
+string(JSON rmse GET "${json}" absolute rmse_meters)
+message(STATUS "a log without odometry, slam: ATE RMSE ${rmse} m")
+if(rmse GREATER 0.06)
+  message(FATAL_ERROR "slam on a log without odometry: ATE RMSE ${rmse} m")
+endif()
+execute_process(COMMAND "${RICHMAP}" map --log "${OUT}/n.log" --out-map "${OUT}/n"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT err MATCHES "has no odometry .*mapping with the laser alone")
+  message(FATAL_ERROR "map on a log without odometry: exit ${rc}, '${err}'")
+endif()
+
 execute_process(COMMAND "${RICHMAP}" map --backend graph --log "${OUT}/w.log" --out-map "${OUT}/m"
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT EXISTS "${OUT}/m.pgm")
