@@ -277,28 +277,28 @@ TEST_CASE("The plan endpoints serve PDF, SVG and GeoJSON of the live map, to com
   snapshot->version = 12;
   SnapshotPtr current = snapshot;
   ApiRouter open_router(StaticFiles(dir.File("")), [] { return nlohmann::json::object(); }, [&] { return current; });
-  HttpResponse pdf = open_router.Handle({"GET", "/api/v1/plan.pdf?scale=fit&paper=A4&title=Depot+North%21", ""});
+  HttpResponse pdf = open_router.Handle({"GET", "/api/v1/plan.pdf?scale=fit&paper=A4&title=Depot+North%21", "", {}});
   REQUIRE(pdf.status == 200);
   CHECK(pdf.content_type == "application/pdf");
   CHECK(pdf.body.rfind("%PDF-", 0) == 0);
-  HttpResponse svg = open_router.Handle({"GET", "/api/v1/plan.svg?scale=100&layers=walls,path", ""});
+  HttpResponse svg = open_router.Handle({"GET", "/api/v1/plan.svg?scale=100&layers=walls,path", "", {}});
   REQUIRE(svg.status == 200);
   CHECK(svg.content_type == "image/svg+xml");
   CHECK_THAT(svg.body, Catch::Contains("<g id=\"walls\">"));
   CHECK_THAT(svg.body, !Catch::Contains("<g id=\"objects\">"));
-  HttpResponse geojson = open_router.Handle({"GET", "/api/v1/plan.geojson?anchor=48.1,11.5,0", ""});
+  HttpResponse geojson = open_router.Handle({"GET", "/api/v1/plan.geojson?anchor=48.1,11.5,0", "", {}});
   REQUIRE(geojson.status == 200);
   CheckRfc7946(nlohmann::json::parse(geojson.body), true);
-  HttpResponse bad = open_router.Handle({"GET", "/api/v1/plan.pdf?scale=3", ""});
+  HttpResponse bad = open_router.Handle({"GET", "/api/v1/plan.pdf?scale=3", "", {}});
   CHECK(bad.status == 400);
   CHECK_THAT(bad.body, Catch::Contains("scale"));
-  CHECK(open_router.Handle({"GET", "/api/v1/plan.pdf?title=%zz", ""}).status == 400);
-  CHECK(open_router.Handle({"POST", "/api/v1/plan.pdf", ""}).status == 405);
+  CHECK(open_router.Handle({"GET", "/api/v1/plan.pdf?title=%zz", "", {}}).status == 400);
+  CHECK(open_router.Handle({"POST", "/api/v1/plan.pdf", "", {}}).status == 405);
 
   ApiRouter guarded(StaticFiles(dir.File("")), [] { return nlohmann::json::object(); }, [&] { return current; }, AccessPolicy{"s3cret"});
-  CHECK(guarded.Handle({"GET", "/api/v1/plan.pdf", ""}).status == 403);
-  CHECK(guarded.Handle({"GET", "/api/v1/plan.geojson", ""}).status == 403);
-  CHECK(guarded.Handle({"GET", "/api/v1/plan.svg?token=s3cret&scale=200", ""}).status == 200);
+  CHECK(guarded.Handle({"GET", "/api/v1/plan.pdf", "", {}}).status == 403);
+  CHECK(guarded.Handle({"GET", "/api/v1/plan.geojson", "", {}}).status == 403);
+  CHECK(guarded.Handle({"GET", "/api/v1/plan.svg?token=s3cret&scale=200", "", {}}).status == 200);
 }
 
 }  // namespace

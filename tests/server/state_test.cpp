@@ -73,11 +73,6 @@ Mapped& SharedMap() {
   return mapped;
 }
 
-std::vector<std::uint8_t> ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 TEST_CASE("A saved state reads back exactly as it was written", "[server][state]") {
   const Mapped& mapped = SharedMap();
   const SavedState state = StateOfSnapshot(Published(mapped.mapper, 42), {{"simulator", {{"time_seconds", 45.0}}}});
