@@ -10,26 +10,26 @@ namespace richmap::cli {
 
 void Flags::String(const std::string& name, std::string fallback, std::string help, bool required) {
   order_.push_back(name);
-  flags_[name] = {Type::kString, std::move(fallback), std::move(help), required};
+  flags_[name] = {Type::kString, std::move(fallback), std::move(help), required, false, {}};
 }
 void Flags::Double(const std::string& name, double fallback, std::string help) {
   order_.push_back(name);
   std::ostringstream s;
   s << fallback;
-  flags_[name] = {Type::kDouble, s.str(), std::move(help)};
+  flags_[name] = {Type::kDouble, s.str(), std::move(help), false, false, {}};
 }
 void Flags::Int(const std::string& name, long long fallback, std::string help) {
   order_.push_back(name);
-  flags_[name] = {Type::kInt, std::to_string(fallback), std::move(help)};
+  flags_[name] = {Type::kInt, std::to_string(fallback), std::move(help), false, false, {}};
 }
 void Flags::Bool(const std::string& name, std::string help) {
   order_.push_back(name);
-  flags_[name] = {Type::kBool, "false", std::move(help)};
+  flags_[name] = {Type::kBool, "false", std::move(help), false, false, {}};
 }
 
 void Flags::StringList(const std::string& name, std::string help, bool required) {
   order_.push_back(name);
-  flags_[name] = {Type::kStringList, "", std::move(help), required};
+  flags_[name] = {Type::kStringList, "", std::move(help), required, false, {}};
 }
 
 Status Flags::Parse(const std::vector<std::string>& args) {

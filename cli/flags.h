@@ -38,6 +38,7 @@ class Flags {
   bool GetBool(const std::string& name) const;
   std::vector<std::string> GetStrings(const std::string& name) const;
   bool WasGiven(const std::string& name) const;
+  bool Has(const std::string& name) const { return flags_.count(name) > 0; }  // declared
 
  private:
   enum class Type { kString, kDouble, kInt, kBool, kStringList };

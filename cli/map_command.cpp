@@ -41,7 +41,7 @@ int RunMap(const std::vector<std::string>& args) {
   flags.String("log", "", "log with laser, odometry and camera lines (plain or .gz)", /*required=*/true);
   flags.String("out-map", "", "output prefix", /*required=*/true);
   flags.Bool("no-odometry", "ignore odometry: a correlative scan-to-map search gives the motion prior");
-  flags.Int("particles", 30, "number of particles");
+  flags.Int("particles", 30, "the filter's particles (--backend rbpf)");
   flags.Int("seed", 1, "random seed");
   flags.Int("threads", 0, "worker threads (0 = one per core)");
   AddFusionFlags(&flags);
@@ -49,8 +49,8 @@ int RunMap(const std::vector<std::string>& args) {
   flags.Bool("strict", "stop at the first malformed log line instead of skipping it");
   AddSlamConfigFlag(&flags);
   // The filter, as serve: a session serve --record wrote replays here to the very map the
-  // live one was, which a live graph (optimisations landing when their thread is done) cannot
-  // promise (docs/slam-graph.md, "Which back end by default").
+  // live one was, which a live graph promises only with graph.optimization_lands_after_seconds,
+  // at a cost in accuracy (docs/slam-graph.md, "Which back end by default").
   AddBackendFlag(&flags, "rbpf");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
 
@@ -61,6 +61,7 @@ int RunMap(const std::vector<std::string>& args) {
     return 2;
   }
   options.backend = *backend;
+  NoteFilterFlagsUnused(flags, *backend, "map");
   StatusOr<SlamOptions> slam = SlamOptionsFromFlags(
       flags, SlamOptions{}, {"particles", "seed", "no-odometry"}, [&](const std::string& name, SlamOptions* o) {
         if (name == "particles") o->particles = static_cast<int>(flags.GetInt("particles"));
@@ -184,6 +185,11 @@ int RunMap(const std::vector<std::string>& args) {
                static_cast<unsigned long long>(errors.scans), static_cast<unsigned long long>(errors.thermal_frames),
                static_cast<unsigned long long>(errors.camera_frames), mapper.instances().size(), removed_count,
                data_seconds, wall, data_seconds / std::max(wall, 1e-9), PeakMemoryMegabytes());
+  if (const GraphSlam* graph = mapper.graph()) {
+    const GraphSlamStatistics& g = graph->statistics();
+    std::fprintf(stderr, "map: the graph closed %d loops of %d searches; %d optimisations\n", g.loop_closures, g.loop_searches,
+                 g.optimizations);
+  }
   std::fprintf(stderr, "map: wrote %s.{pgm,yaml,png,temperature.png,temperature.pfm,objects.png,objects.pfm,object_class.png,instances.json,hot_zones.json}\n",
                prefix.c_str());
   for (const HotZone& z : FindHotZones(mapper.temperature(), kHotZoneCelsius)) {

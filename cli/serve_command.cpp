@@ -171,7 +171,7 @@ int RunServe(const std::vector<std::string>& args) {
   flags.String("host", "0.0.0.0", "address to listen on");
   flags.Int("port", 8080, "TCP port (0 = any free port)");
   flags.String("webui", RICHMAP_WEBUI_DIR, "folder of the console's static files");
-  flags.Int("particles", 30, "SLAM particles");
+  flags.Int("particles", 30, "the filter's particles (--backend rbpf)");
   AddSlamConfigFlag(&flags);
   // The filter: a recorded session replays to the same map (docs/slam-graph.md, "Which back
   // end by default").
@@ -428,6 +428,7 @@ int RunServe(const std::vector<std::string>& args) {
     return 2;
   }
   mapper_options.backend = *backend;
+  NoteFilterFlagsUnused(flags, *backend, "serve");
   ApplyFusion(*fusion, &mapper_options);
   if (Status s = mapper_options.Validate(); !s.ok()) {
     std::cerr << "serve: " << s.message() << "\n";

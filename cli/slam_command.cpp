@@ -403,9 +403,7 @@ int RunSlam(const std::vector<std::string>& args) {
     std::cerr << "slam: --log is required\n";
     return 2;
   }
-  if (*backend == SlamBackend::kGraph && !filter_then_graph && (flags.WasGiven("particles") || flags.WasGiven("seed"))) {
-    std::cerr << "slam: --particles and --seed are the filter's (--backend rbpf); the graph has no random numbers\n";
-  }
+  if (!filter_then_graph) NoteFilterFlagsUnused(flags, *backend, "slam");
   if (flags.GetString("backend") != "rbpf" && (!flags.GetString("out-diversity").empty() || !flags.GetString("plot-diversity").empty())) {
     std::cerr << "slam: --out-diversity and --plot-diversity describe the particle set: they need --backend rbpf\n";
     return 2;

@@ -1,5 +1,7 @@
 #include "cli/slam_config.h"
 
+#include <iostream>
+
 #include "cli/file_text.h"
 #include "runtime/json_binder.h"
 
@@ -103,6 +105,7 @@ void Fields(B& b, SlamOptions* o) {
     g.Bind("loop_sigma_radians", &o->graph.loop_sigma_radians);
     g.Bind("loop_robust_scale", &o->graph.loop_robust_scale);
     g.Bind("optimize_every_nodes", &o->graph.optimize_every_nodes);
+    g.Bind("optimization_lands_after_seconds", &o->graph.optimization_lands_after_seconds);
     g.Bind("point_to_line_without_odometry", &o->graph.point_to_line_without_odometry);
     g.Bind("keyframe_seconds", &o->graph.keyframe_seconds);
     g.Bind("track_speed_seconds", &o->graph.track_speed_seconds);
@@ -195,6 +198,17 @@ StatusOr<SlamBackend> BackendFromFlags(const Flags& flags) {
   if (name == "rbpf") return SlamBackend::kRbpf;
   if (name == "graph") return SlamBackend::kGraph;
   return Status::Error("--backend must be rbpf or graph, not '" + name + "'");
+}
+
+void NoteFilterFlagsUnused(const Flags& flags, SlamBackend backend, const std::string& command) {
+  if (backend != SlamBackend::kGraph) return;
+  std::string given;
+  for (const char* name : {"particles", "seed"}) {
+    if (flags.Has(name) && flags.WasGiven(name)) given += std::string(given.empty() ? "" : " and ") + "--" + name;
+  }
+  if (!given.empty()) {
+    std::cerr << command << ": " << given << " belong to the filter (--backend rbpf); the graph has no particles and no random numbers\n";
+  }
 }
 
 }  // namespace richmap::cli

@@ -36,5 +36,8 @@ StatusOr<SlamOptions> SlamOptionsFromFlags(const Flags& flags, SlamOptions base,
 // reads rbpf or graph.
 void AddBackendFlag(Flags* flags, const std::string& default_backend, bool offer_filter_then_graph = false);
 StatusOr<SlamBackend> BackendFromFlags(const Flags& flags);
+// With the graph, says on stderr (as `command: ...`) that whichever of the filter's flags
+// (--particles, --seed) the user gave change nothing.
+void NoteFilterFlagsUnused(const Flags& flags, SlamBackend backend, const std::string& command);
 
 }  // namespace richmap::cli

@@ -131,11 +131,12 @@ void GraphSlam::RebuildLocalMap() {
 
 StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rigid2>& odom_from_robot,
                                   const NodeReadings& readings) {
-  PollOptimization();
   if (Status s = CheckScanInput(options_, scan, odom_from_robot); !s.ok()) {
     ++statistics_.rejected;
     return s;
   }
+  LandOptimization(scan.stamp_seconds);
+  scan_stamp_seconds_ = scan.stamp_seconds;
   ++statistics_.scans;
   const double seconds_since_last_scan = SecondsSinceLastScan(scan.stamp_seconds, &last_scan_stamp_seconds_);
   const PreparedScan prepared = matcher_.Prepare(scan, options_.resolution_meters);
@@ -564,6 +565,7 @@ void GraphSlam::Optimization::Run() {
     for (std::size_t i = 0; i < scans.size(); ++i) InsertScan(*scans[i], graph.poses()[i], insertion, &grid);
   }
   done.store(true, std::memory_order_release);
+  done.notify_all();
 }
 
 bool GraphSlam::OptimizeGraph(bool force_redraw) {
@@ -580,18 +582,37 @@ bool GraphSlam::OptimizeGraph(bool force_redraw) {
   }
   last_optimized_node_ = static_cast<int>(nodes_.size()) - 1;
   closures_since_optimization_ = 0;
+  job->started_stamp_seconds = scan_stamp_seconds_;
+  const double lands_after = options_.graph.optimization_lands_after_seconds;
   if (!background_) {
     job->Run();
-    ApplyOptimization(*job);
-    return true;
+    if (lands_after <= 0.0) {
+      ApplyOptimization(*job);
+      return true;
+    }
+    in_flight_ = job;  // done, and taken in where a background one would be
+    return false;
   }
   in_flight_ = job;
   background_([job] { job->Run(); });
   return false;
 }
 
-void GraphSlam::PollOptimization() {
-  if (!in_flight_ || !in_flight_->done.load(std::memory_order_acquire)) return;
+void GraphSlam::LandOptimization(double stamp_seconds) {
+  if (!in_flight_) return;
+  const double lands_after = options_.graph.optimization_lands_after_seconds;
+  const double since = stamp_seconds - in_flight_->started_stamp_seconds;
+  if (lands_after > 0.0) {
+    // A stamp before the start (a log restarting its clock) lands it too: the later one might
+    // never come.
+    if (since < lands_after && since >= 0.0) return;
+    if (!in_flight_->done.load(std::memory_order_acquire)) {
+      ++statistics_.optimization_waits;
+      in_flight_->done.wait(false, std::memory_order_acquire);
+    }
+  } else if (!in_flight_->done.load(std::memory_order_acquire)) {
+    return;
+  }
   const std::shared_ptr<Optimization> landed = std::move(in_flight_);
   in_flight_.reset();
   ApplyOptimization(*landed);

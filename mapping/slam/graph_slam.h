@@ -14,7 +14,9 @@
 //   The map is drawn from the corrected poses (Map()).
 // Pure: no threads of its own; the correlative search runs through the caller's ParallelFor,
 // and an optimisation through the caller's BackgroundRunner (live: on a thread of its own, so
-// the front end never waits for it; its result is taken in by the next AddScan).
+// the front end never waits for it; its result is taken in by the next AddScan after it is
+// done or, with `graph.optimization_lands_after_seconds`, at a scan that many seconds of stamps
+// on, so a run is the same whatever the thread).
 
 #include <atomic>
 #include <deque>
@@ -44,10 +46,13 @@ struct GraphSlamStatistics {
   int loop_inconsistent = 0;   // matches refused: farther from the estimate than its uncertainty allows
   int loop_degenerate = 0;     // with odometry, matches refused: blind along a direction (a plain corridor)
   int optimizations = 0;
+  int optimization_waits = 0;  // landings that found the background thread not yet done
   double map_megabytes = 0.0;  // the scans kept for drawing and loop closure
 };
 
 // Runs `job` once, now or later, on any thread (the job touches nothing but its own copies).
+// It must run every job it is given: with optimization_lands_after_seconds the mapper may
+// wait for one.
 using BackgroundRunner = std::function<void(std::function<void()> job)>;
 
 class GraphSlam {
@@ -119,8 +124,9 @@ class GraphSlam {
   void RebuildLocalMap();
   void InsertIntoLocalMap(int node);
   void TryLoopClosure(int node, const PreparedScan& prepared);
-  // Optimises a copy of the graph (in the background when a runner was given) and takes its
-  // result in at once or, running, at the next PollOptimization() after it is done.
+  // Optimises a copy of the graph (in the background when a runner was given). Its result is
+  // taken in by LandOptimization() `optimization_lands_after_seconds` later by the scans'
+  // stamps; with 0, at once offline or, in the background, at the first scan after it is done.
   struct Optimization {
     PoseGraph graph;
     std::vector<std::shared_ptr<const LaserScan>> scans;  // to draw the grid, with keep_live_map
@@ -130,13 +136,14 @@ class GraphSlam {
     InsertionOptions insertion;
     OccupancyGrid grid{0.05};
     bool redrawn = false;
+    double started_stamp_seconds = 0.0;
     std::atomic<bool> done{false};
     void Run();
   };
   // True when the result was taken in now (the local map then rebuilt). `force_redraw`: the
   // live map is drawn again however little the readings moved.
   bool OptimizeGraph(bool force_redraw = false);
-  void PollOptimization();
+  void LandOptimization(double stamp_seconds);
   void ApplyOptimization(const Optimization& optimized);
   std::shared_ptr<const TrajectoryNode> LiveNode(int node, std::shared_ptr<const TrajectoryNode> parent) const;
   void AppendLiveNode(int node);
@@ -195,6 +202,7 @@ class GraphSlam {
   int closures_since_optimization_ = 0;
   int last_optimized_node_ = 0;
   double scan_bytes_ = 0.0;
+  double scan_stamp_seconds_ = 0.0;  // of the scan being added
   // A resumed map (Resume): its grid, its readings' poses and their chain of nodes (no scans),
   // and where the first new reading stands.
   std::optional<OccupancyGrid> resumed_grid_;

@@ -108,6 +108,9 @@ Status GraphSlamOptions::Validate() const {
     return Status::Error("slam.graph.loop_max_squared_mahalanobis: must be >= 0 (0: no check)");
   }
   if (optimize_every_nodes < 1) return Status::Error("slam.graph.optimize_every_nodes: must be >= 1");
+  if (!(optimization_lands_after_seconds >= 0.0 && optimization_lands_after_seconds <= 60.0)) {
+    return Status::Error("slam.graph.optimization_lands_after_seconds: must be in [0, 60]");
+  }
   if (!(live_redraw_above_meters >= 0.0)) return Status::Error("slam.graph.live_redraw_above_meters: must be >= 0");
   if (loop_every_nodes < 1) return Status::Error("slam.graph.loop_every_nodes: must be >= 1");
   if (loop_min_node_gap < 1) return Status::Error("slam.graph.loop_min_node_gap: must be >= 1");

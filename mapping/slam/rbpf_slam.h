@@ -111,6 +111,15 @@ struct GraphSlamOptions {
   // The graph is optimised once closures were added and this many readings passed since the
   // last optimisation: closures come in runs as a loop is re-entered, one solve serves the run.
   int optimize_every_nodes = 10;
+  // 0: an optimisation handed to a background thread (serve) is taken in at the first scan
+  // after it is done, so the mapper never waits, and offline (slam, map) at once. A live map is
+  // then not repeatable: a replay lands each at another scan. > 0: taken in at the first scan
+  // stamped this long after the one that started it (or stamped before it), waiting for the
+  // thread if it is not done (`optimization_waits`), offline too: a session `serve --record`
+  // wrote then replays through `map` to the same map, byte for byte. Not the default: the
+  // front end then goes on for that long on the uncorrected map, and without odometry round
+  // the courtyard (1 s) the worst of sim seeds 1-9 went from 0.17 to 0.37 m (docs/slam-graph.md).
+  double optimization_lands_after_seconds = 0.0;
   // The live map (serve, map) is drawn again after an optimisation only when some reading moved
   // this far from where the map has it (a heading change counted as its displacement 10 m
   // away); half a cell: less changes no cell. Finish() always draws it again.

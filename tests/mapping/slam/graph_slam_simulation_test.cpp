@@ -15,6 +15,7 @@
 #include "tests/support/estimate_recorder.h"
 #include "tests/support/laser_only_simulator.h"
 #include "tests/support/late_runner.h"
+#include "tests/support/thread_runner.h"
 
 namespace richmap {
 namespace {
@@ -166,14 +167,16 @@ TEST_CASE("Graph SLAM refuses a closure onto an identical room the trajectory ca
 }
 
 // Live, an optimisation runs on a thread of its own while readings keep coming. Here each is
-// run only 40 scans (a second) after it was handed over, as a slow thread would: the readings
-// added meanwhile must move with the optimised ones, and the live grid and trajectory must end
-// as the offline run draws them.
+// taken in as soon as it is done (the default) and is run only 40
+// scans (a second) after it was handed over, as a slow thread would: the readings added
+// meanwhile must move with the optimised ones, and the live grid and trajectory must end as the
+// offline run draws them.
 TEST_CASE("Graph SLAM takes in optimisations that land late, and its live map ends as the offline one",
           "[mapping][slam][graph][integration]") {
   sim::SimulatorOptions sim_options = testing::LaserAndOdometryOnly();
   sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), sim_options, 5);
   SlamOptions options;
+  options.graph.optimization_lands_after_seconds = 0.0;
   REQUIRE(options.Validate().ok());
   testing::LateRunner late(40);
   GraphSlam slam(options, SequentialFor, late.runner(), /*keep_live_map=*/true);
@@ -235,6 +238,88 @@ TEST_CASE("Graph SLAM takes in optimisations that land late, and its live map en
   const double offline_rmse = offline_recorder.Absolute(offline).rmse_meters;
   INFO("offline: ATE RMSE " << offline_rmse << " m");
   CHECK(std::abs(live.rmse_meters - offline_rmse) < 0.01);
+}
+
+// With `optimization_lands_after_seconds` an optimisation is taken in that long (here a
+// second) of stamps after it started, the mapper waiting for its thread if need be: the map is
+// then the same however fast the thread is, as `serve --record` followed by `map` needs. Three runs: offline (no thread), a thread done a
+// quarter of a second of scans after it was handed over, and threads that start only when the
+// mapper wants their result. Same trajectory to the bit, same grid.
+TEST_CASE("Graph SLAM can take in optimisations at a point fixed by the stamps, whatever the thread's speed",
+          "[mapping][slam][graph][integration]") {
+  SlamOptions options;
+  options.graph.optimization_lands_after_seconds = 1.0;
+  REQUIRE(options.Validate().ok());
+  struct Run {
+    std::vector<Rigid2> trajectory;
+    OccupancyGrid grid{0.05};
+    GraphSlamStatistics statistics;
+    int landed_while_mapping = 0;
+  };
+  const auto map = [&](BackgroundRunner runner, const std::function<void()>& before_scan) {
+    sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), testing::LaserAndOdometryOnly(), 5);
+    GraphSlam slam(options, SequentialFor, std::move(runner), /*keep_live_map=*/true);
+    Run run;
+    int optimizations_before = 0;
+    while (simulator.now_seconds() < 150.0) {
+      for (const auto& m : simulator.Step()) {
+        const auto* scan = std::get_if<LaserScan>(&m);
+        if (scan == nullptr) continue;
+        if (before_scan) before_scan();
+        REQUIRE(slam.AddScan(*scan, scan->odom_from_robot).ok());
+        run.landed_while_mapping += slam.statistics().optimizations > optimizations_before;
+        optimizations_before = slam.statistics().optimizations;
+      }
+    }
+    // The live grid before Finish(): what the console shows, every landing in it.
+    run.grid = slam.grid();
+    slam.Finish();
+    run.trajectory = slam.BestTrajectory();
+    run.statistics = slam.statistics();
+    return run;
+  };
+  const Run offline = map({}, {});
+  testing::LateRunner quick(10);
+  const Run early = map(quick.runner(), [&] { quick.Scan(); });
+  testing::ThreadRunner threads(40);
+  const Run late = map(threads.runner(), [&] { threads.Scan(); });
+  threads.Release();
+  INFO(offline.landed_while_mapping << " optimisations landed while mapping, " << offline.statistics.loop_closures
+                                    << " closures; the late threads were waited for " << late.statistics.optimization_waits
+                                    << " times");
+  CHECK(offline.landed_while_mapping >= 2);
+  CHECK(offline.statistics.optimization_waits == 0);
+  CHECK(early.statistics.optimization_waits == 0);
+  for (const Run* run : {&early, &late}) {
+    CHECK(run->landed_while_mapping == offline.landed_while_mapping);
+    REQUIRE(run->trajectory.size() == offline.trajectory.size());
+    int differing_poses = 0;
+    for (std::size_t i = 0; i < offline.trajectory.size(); ++i) {
+      const Rigid2& a = run->trajectory[i];
+      const Rigid2& b = offline.trajectory[i];
+      differing_poses += a.x_meters != b.x_meters || a.y_meters != b.y_meters || a.theta_radians != b.theta_radians;
+    }
+    CHECK(differing_poses == 0);
+    int cells = 0, differing_cells = 0;
+    const Eigen::Vector2i t0 = offline.grid.min_tile(), tiles = offline.grid.tile_count();
+    CHECK(run->grid.min_tile() == t0);
+    CHECK(run->grid.tile_count() == tiles);
+    for (int ty = t0.y(); ty < t0.y() + tiles.y(); ++ty) {
+      for (int tx = t0.x(); tx < t0.x() + tiles.x(); ++tx) {
+        if (offline.grid.FindTile(tx, ty) == nullptr) continue;
+        for (int k = 0; k < OccupancyGrid::kTileSize * OccupancyGrid::kTileSize; ++k) {
+          const Eigen::Vector2i cell(tx * OccupancyGrid::kTileSize + k % OccupancyGrid::kTileSize,
+                                     ty * OccupancyGrid::kTileSize + k / OccupancyGrid::kTileSize);
+          const OccupancyCell& c = offline.grid.Get(cell);
+          const OccupancyCell& l = run->grid.Get(cell);
+          cells += c.known();
+          differing_cells += l.hits != c.hits || l.visits != c.visits;
+        }
+      }
+    }
+    CHECK(cells > 10000);
+    CHECK(differing_cells == 0);
+  }
 }
 
 }  // namespace

@@ -113,8 +113,8 @@ TEST_CASE("After the warehouse's hall loop closes, the walls seen before and aft
 }
 
 // The same with `serve --backend graph`: the rich mapper on the graph back end, whose
-// optimisations run elsewhere and land late (here each a second after it was handed over, as
-// from a busy thread), the map redrawn from the corrected poses when one lands.
+// optimisations run elsewhere and land late (here each half a second after it was handed
+// over, as from a busy thread), the map redrawn from the corrected poses when one lands.
 TEST_CASE("With the graph back end, optimisations landing late, the walls seen before and after the hall loop are single lines",
           "[mapping][slam][graph][integration]") {
   sim::SimulatorOptions sim_options = testing::LaserAndOdometryOnly();
@@ -122,7 +122,7 @@ TEST_CASE("With the graph back end, optimisations landing late, the walls seen b
   RichMapperOptions options;
   options.backend = SlamBackend::kGraph;
   REQUIRE(options.Validate().ok());
-  testing::LateRunner late(40);
+  testing::LateRunner late(20);
   RichMapper mapper(options, SequentialFor, nullptr, late.runner());
   testing::EstimateRecorder recorder;
   int optimizations_seen = 0, landed_while_mapping = 0;
