@@ -136,7 +136,6 @@ StatusOr<bool> GraphSlam::AddScan(const LaserScan& scan, const std::optional<Rig
     return s;
   }
   LandOptimization(scan.stamp_seconds);
-  scan_stamp_seconds_ = scan.stamp_seconds;
   ++statistics_.scans;
   const double seconds_since_last_scan = SecondsSinceLastScan(scan.stamp_seconds, &last_scan_stamp_seconds_);
   const PreparedScan prepared = matcher_.Prepare(scan, options_.resolution_meters);
@@ -582,7 +581,7 @@ bool GraphSlam::OptimizeGraph(bool force_redraw) {
   }
   last_optimized_node_ = static_cast<int>(nodes_.size()) - 1;
   closures_since_optimization_ = 0;
-  job->started_stamp_seconds = scan_stamp_seconds_;
+  job->started_stamp_seconds = last_scan_stamp_seconds_;  // the scan being added
   const double lands_after = options_.graph.optimization_lands_after_seconds;
   if (!background_) {
     job->Run();

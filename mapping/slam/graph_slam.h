@@ -202,7 +202,6 @@ class GraphSlam {
   int closures_since_optimization_ = 0;
   int last_optimized_node_ = 0;
   double scan_bytes_ = 0.0;
-  double scan_stamp_seconds_ = 0.0;  // of the scan being added
   // A resumed map (Resume): its grid, its readings' poses and their chain of nodes (no scans),
   // and where the first new reading stands.
   std::optional<OccupancyGrid> resumed_grid_;

@@ -20,6 +20,31 @@
 namespace richmap {
 namespace {
 
+// Over every cell of `reference`'s tiles: how many it knows, and how many hold other counts
+// in `other`.
+struct GridDifference {
+  int known_cells = 0;
+  int differing_cells = 0;
+};
+GridDifference CompareGrids(const OccupancyGrid& reference, const OccupancyGrid& other) {
+  GridDifference d;
+  const Eigen::Vector2i t0 = reference.min_tile(), tiles = reference.tile_count();
+  for (int ty = t0.y(); ty < t0.y() + tiles.y(); ++ty) {
+    for (int tx = t0.x(); tx < t0.x() + tiles.x(); ++tx) {
+      if (reference.FindTile(tx, ty) == nullptr) continue;
+      for (int k = 0; k < OccupancyGrid::kTileSize * OccupancyGrid::kTileSize; ++k) {
+        const Eigen::Vector2i cell(tx * OccupancyGrid::kTileSize + k % OccupancyGrid::kTileSize,
+                                   ty * OccupancyGrid::kTileSize + k / OccupancyGrid::kTileSize);
+        const OccupancyCell& r = reference.Get(cell);
+        const OccupancyCell& o = other.Get(cell);
+        d.known_cells += r.known();
+        d.differing_cells += r.hits != o.hits || r.visits != o.visits;
+      }
+    }
+  }
+  return d;
+}
+
 struct GraphRun {
   AbsoluteResult absolute;
   GraphSlamStatistics statistics;
@@ -167,10 +192,9 @@ TEST_CASE("Graph SLAM refuses a closure onto an identical room the trajectory ca
 }
 
 // Live, an optimisation runs on a thread of its own while readings keep coming. Here each is
-// taken in as soon as it is done (the default) and is run only 40
-// scans (a second) after it was handed over, as a slow thread would: the readings added
-// meanwhile must move with the optimised ones, and the live grid and trajectory must end as the
-// offline run draws them.
+// taken in as soon as it is done (the default) and is run only 40 scans (a second) after it
+// was handed over, as a slow thread would: the readings added meanwhile must move with the
+// optimised ones, and the live grid and trajectory must end as the offline run draws them.
 TEST_CASE("Graph SLAM takes in optimisations that land late, and its live map ends as the offline one",
           "[mapping][slam][graph][integration]") {
   sim::SimulatorOptions sim_options = testing::LaserAndOdometryOnly();
@@ -215,25 +239,9 @@ TEST_CASE("Graph SLAM takes in optimisations that land late, and its live map en
   }
   CHECK(chained == static_cast<int>(poses.size()));
   CHECK(worst_pose_meters < 1e-9);
-  const OccupancyGrid drawn = slam.Map();
-  int cells = 0, differing = 0;
-  const Eigen::Vector2i t0 = drawn.min_tile(), tiles = drawn.tile_count();
-  for (int ty = t0.y(); ty < t0.y() + tiles.y(); ++ty) {
-    for (int tx = t0.x(); tx < t0.x() + tiles.x(); ++tx) {
-      if (drawn.FindTile(tx, ty) == nullptr) continue;
-      for (int k = 0; k < OccupancyGrid::kTileSize * OccupancyGrid::kTileSize; ++k) {
-        const Eigen::Vector2i cell(tx * OccupancyGrid::kTileSize + k % OccupancyGrid::kTileSize,
-                                   ty * OccupancyGrid::kTileSize + k / OccupancyGrid::kTileSize);
-        const OccupancyCell& c = drawn.Get(cell);
-        if (!c.known()) continue;
-        ++cells;
-        const OccupancyCell& l = slam.grid().Get(cell);
-        differing += l.hits != c.hits || l.visits != c.visits;
-      }
-    }
-  }
-  CHECK(cells > 10000);
-  CHECK(differing == 0);
+  const GridDifference difference = CompareGrids(slam.Map(), slam.grid());
+  CHECK(difference.known_cells > 10000);
+  CHECK(difference.differing_cells == 0);
   // Late optimisations change where they land, not how well: within a centimetre of offline.
   const double offline_rmse = offline_recorder.Absolute(offline).rmse_meters;
   INFO("offline: ATE RMSE " << offline_rmse << " m");
@@ -242,9 +250,10 @@ TEST_CASE("Graph SLAM takes in optimisations that land late, and its live map en
 
 // With `optimization_lands_after_seconds` an optimisation is taken in that long (here a
 // second) of stamps after it started, the mapper waiting for its thread if need be: the map is
-// then the same however fast the thread is, as `serve --record` followed by `map` needs. Three runs: offline (no thread), a thread done a
-// quarter of a second of scans after it was handed over, and threads that start only when the
-// mapper wants their result. Same trajectory to the bit, same grid.
+// then the same however fast the thread is, as `serve --record` followed by `map` needs.
+// Three runs: offline (no thread), a thread done a quarter of a second of scans after it was
+// handed over, and threads that start only when the mapper wants their result. Same
+// trajectory to the bit, same grid.
 TEST_CASE("Graph SLAM can take in optimisations at a point fixed by the stamps, whatever the thread's speed",
           "[mapping][slam][graph][integration]") {
   SlamOptions options;
@@ -300,25 +309,11 @@ TEST_CASE("Graph SLAM can take in optimisations at a point fixed by the stamps, 
       differing_poses += a.x_meters != b.x_meters || a.y_meters != b.y_meters || a.theta_radians != b.theta_radians;
     }
     CHECK(differing_poses == 0);
-    int cells = 0, differing_cells = 0;
-    const Eigen::Vector2i t0 = offline.grid.min_tile(), tiles = offline.grid.tile_count();
-    CHECK(run->grid.min_tile() == t0);
-    CHECK(run->grid.tile_count() == tiles);
-    for (int ty = t0.y(); ty < t0.y() + tiles.y(); ++ty) {
-      for (int tx = t0.x(); tx < t0.x() + tiles.x(); ++tx) {
-        if (offline.grid.FindTile(tx, ty) == nullptr) continue;
-        for (int k = 0; k < OccupancyGrid::kTileSize * OccupancyGrid::kTileSize; ++k) {
-          const Eigen::Vector2i cell(tx * OccupancyGrid::kTileSize + k % OccupancyGrid::kTileSize,
-                                     ty * OccupancyGrid::kTileSize + k / OccupancyGrid::kTileSize);
-          const OccupancyCell& c = offline.grid.Get(cell);
-          const OccupancyCell& l = run->grid.Get(cell);
-          cells += c.known();
-          differing_cells += l.hits != c.hits || l.visits != c.visits;
-        }
-      }
-    }
-    CHECK(cells > 10000);
-    CHECK(differing_cells == 0);
+    CHECK(run->grid.min_tile() == offline.grid.min_tile());
+    CHECK(run->grid.tile_count() == offline.grid.tile_count());
+    const GridDifference difference = CompareGrids(offline.grid, run->grid);
+    CHECK(difference.known_cells > 10000);
+    CHECK(difference.differing_cells == 0);
   }
 }
 
