@@ -37,6 +37,7 @@ bench: build
 	$(BUILD_DIR)/bench/simulator_bench
 	$(BUILD_DIR)/bench/carmen_bench
 	$(BUILD_DIR)/bench/slam_memory_bench 30 1
+	$(BUILD_DIR)/bench/landing_bench warehouse 300
 
 clean:
 	rm -rf $(BUILD_DIR)

@@ -48,8 +48,7 @@ void InsertObjects(const TrajectoryNode& node, const ObjectLayerOptions& options
 
 TrajectoryLayers::TrajectoryLayers(double resolution_meters, const TemperatureLayerOptions& temperature,
                                    const ObjectLayerOptions& objects)
-    : resolution_meters_(resolution_meters),
-      temperature_options_(temperature),
+    : temperature_options_(temperature),
       object_options_(objects),
       temperature_(resolution_meters),
       objects_(resolution_meters),
@@ -75,21 +74,57 @@ static std::vector<const TrajectoryNode*> NodesSince(const TrajectoryNode* after
   return chain;
 }
 
+// The layers of every node up to `newest`: the checkpoint's and the nodes since it. Not
+// descending from the checkpoint cannot happen while the checkpoint is an ancestor of every
+// particle; if it did, an empty map is right rather than layers of another trajectory.
+static TrajectoryLayers::Drawing DrawSince(const TrajectoryNode* checkpoint, const TemperatureGrid& checkpoint_temperature,
+                                           const ObjectGrid& checkpoint_objects,
+                                           const std::shared_ptr<const TrajectoryNode>& newest,
+                                           const TemperatureLayerOptions& temperature_options,
+                                           const ObjectLayerOptions& object_options) {
+  bool from_checkpoint = false;
+  const std::vector<const TrajectoryNode*> chain = NodesSince(checkpoint, newest.get(), &from_checkpoint);
+  const double resolution_meters = checkpoint_temperature.resolution_meters();
+  TrajectoryLayers::Drawing drawing{from_checkpoint ? checkpoint_temperature : TemperatureGrid(resolution_meters),
+                                    from_checkpoint ? checkpoint_objects : ObjectGrid(resolution_meters), newest};
+  for (const TrajectoryNode* node : chain) {
+    InsertTemperatures(*node, temperature_options, &drawing.temperature);
+    InsertObjects(*node, object_options, &drawing.objects);
+  }
+  return drawing;
+}
+
 void TrajectoryLayers::Follow(const std::shared_ptr<const TrajectoryNode>& newest) {
   if (newest == followed_) return;
-  if (newest && followed_ && newest->parent == followed_) {
-    Insert(*newest);
+  // Nothing followed yet: the layers are the checkpoint's, empty, and every node is new.
+  bool extends = false;
+  const std::vector<const TrajectoryNode*> since =
+      newest ? NodesSince(followed_.get(), newest.get(), &extends) : std::vector<const TrajectoryNode*>{};
+  if (extends) {
+    for (const TrajectoryNode* node : since) Insert(*node);
   } else {
-    bool from_checkpoint = false;
-    const std::vector<const TrajectoryNode*> chain = NodesSince(checkpoint_.get(), newest.get(), &from_checkpoint);
-    // Not descending from the checkpoint cannot happen while the checkpoint is an ancestor of
-    // every particle; if it did, an empty map is right rather than layers of another trajectory.
-    temperature_ = from_checkpoint ? checkpoint_temperature_ : TemperatureGrid(resolution_meters_);
-    objects_ = from_checkpoint ? checkpoint_objects_ : ObjectGrid(resolution_meters_);
-    for (const TrajectoryNode* node : chain) Insert(*node);
+    Drawing drawing = DrawSince(checkpoint_.get(), checkpoint_temperature_, checkpoint_objects_, newest,
+                                temperature_options_, object_options_);
+    temperature_ = std::move(drawing.temperature);
+    objects_ = std::move(drawing.objects);
     ++rebuilds_;
   }
   followed_ = newest;
+}
+
+std::function<TrajectoryLayers::Drawing(const std::shared_ptr<const TrajectoryNode>&)> TrajectoryLayers::Drawer() const {
+  return [checkpoint = checkpoint_, temperature = checkpoint_temperature_, objects = checkpoint_objects_,
+          temperature_options = temperature_options_,
+          object_options = object_options_](const std::shared_ptr<const TrajectoryNode>& newest) {
+    return DrawSince(checkpoint.get(), temperature, objects, newest, temperature_options, object_options);
+  };
+}
+
+void TrajectoryLayers::Adopt(Drawing drawing) {
+  temperature_ = std::move(drawing.temperature);
+  objects_ = std::move(drawing.objects);
+  followed_ = std::move(drawing.newest);
+  ++adopted_;
 }
 
 void TrajectoryLayers::Advance(const std::shared_ptr<const TrajectoryNode>& ancestor) {

@@ -3,6 +3,7 @@
 // trajectory's poses, so when the best particle changes the temperature and object maps move
 // with it instead of keeping observations placed by a particle that lost.
 
+#include <functional>
 #include <memory>
 
 #include "mapping/fusion/thermal_fusion.h"
@@ -11,8 +12,8 @@
 
 namespace richmap {
 
-// Follows one trajectory as it grows. When the new newest node extends the one followed last,
-// only its readings are inserted; any other change of trajectory (the best particle changed,
+// Follows one trajectory as it grows. When the new newest node descends from the one followed
+// last, only the readings since are inserted; any other change of trajectory (the best particle changed,
 // resampling) replays the nodes since the checkpoint, oldest first, onto the checkpoint's
 // layers. The checkpoint holds every node up to an ancestor all particles share (Advance),
 // so a replay costs the nodes since the particles last agreed — tens — not the whole mission.
@@ -23,6 +24,19 @@ class TrajectoryLayers {
                    const ObjectLayerOptions& objects);
 
   void Follow(const std::shared_ptr<const TrajectoryNode>& newest);
+
+  // The layers of a trajectory drawn elsewhere: Drawer() returns a function that draws the
+  // chain ending at a node as Follow would, from this checkpoint on, touching nothing of this
+  // object (the graph's optimisation thread calls it; the checkpoint must not move meanwhile,
+  // and for the graph it never does). Adopt takes its drawing in as the layers followed up to
+  // its node, so a Follow after it inserts only the nodes since.
+  struct Drawing {
+    TemperatureGrid temperature;
+    ObjectGrid objects;
+    std::shared_ptr<const TrajectoryNode> newest;
+  };
+  std::function<Drawing(const std::shared_ptr<const TrajectoryNode>& newest)> Drawer() const;
+  void Adopt(Drawing drawing);
   // Moves the checkpoint forward to `ancestor`, an ancestor of every trajectory that will be
   // followed from now on (RbpfSlam::CommonAncestor()); after it, readings older than
   // `ancestor` are never read again.
@@ -36,11 +50,11 @@ class TrajectoryLayers {
   const TemperatureGrid& temperature() const { return temperature_; }
   const ObjectGrid& objects() const { return objects_; }
   int rebuilds() const { return rebuilds_; }
+  int adopted() const { return adopted_; }
 
  private:
   void Insert(const TrajectoryNode& node);
 
-  double resolution_meters_;
   TemperatureLayerOptions temperature_options_;
   ObjectLayerOptions object_options_;
   TemperatureGrid temperature_;
@@ -51,6 +65,7 @@ class TrajectoryLayers {
   ObjectGrid checkpoint_objects_;
   std::shared_ptr<const TrajectoryNode> checkpoint_;
   int rebuilds_ = 0;
+  int adopted_ = 0;
 };
 
 // One-off builds of a trajectory's layers (tests, offline tools).

@@ -152,6 +152,7 @@ RichMapper::RichMapper(const RichMapperOptions& options, ParallelFor parallel, s
       gate_(options.gate) {
   if (options_.backend == SlamBackend::kGraph) {
     graph_ = std::make_unique<GraphSlam>(options_.slam, std::move(parallel), std::move(background), /*keep_live_map=*/true);
+    LetOptimizationsDrawLayers();
   } else {
     rbpf_ = std::make_unique<RbpfSlam>(options_.slam, std::move(parallel));
   }
@@ -212,7 +213,7 @@ int RichMapper::Flush() {
   if (graph_) {
     // The closures the last readings found, optimised here and now; the layers drawn from it.
     graph_->Finish();
-    if (graph_->newest_node()) layers_.Follow(graph_->newest_node());
+    if (graph_->newest_node()) FollowTrajectory();
     optimizations_followed_ = graph_->statistics().optimizations;
     ++revision_;
   }
@@ -359,10 +360,28 @@ Status RichMapper::Resume(const SavedMap& saved) {
   // The saved layers are the checkpoint at the saved trajectory's newest node: every trajectory
   // followed from now on descends from it (the graph's new readings hang below it too).
   layers_.Resume(saved.temperature, saved.objects, newest_node());
+  if (graph_) LetOptimizationsDrawLayers();  // from the saved layers on
   tracker_.Resume(saved.instances, saved.removed);
   latest_pose_ = newest_node()->pose * latest_node_from_robot();
   latest_stamp_seconds_ = saved.stamp_seconds;
   return Status::Ok();
+}
+
+void RichMapper::LetOptimizationsDrawLayers() {
+  graph_->SetTrajectoryRedraw(
+      [draw = layers_.Drawer()](const std::shared_ptr<const TrajectoryNode>& newest) -> std::any { return draw(newest); });
+}
+
+void RichMapper::FollowTrajectory() {
+  // The rich layers follow the best trajectory: the new nodes' readings while it only grows, a
+  // replay when the best particle changed. An optimisation of the graph moves every reading; it
+  // brings the layers drawn at the corrected poses on its own thread, and only the readings
+  // since are inserted here.
+  if (graph_) {
+    std::any landed = graph_->TakeLandedDrawing();
+    if (auto* drawing = std::any_cast<TrajectoryLayers::Drawing>(&landed)) layers_.Adopt(std::move(*drawing));
+  }
+  layers_.Follow(newest_node());
 }
 
 void RichMapper::Process(const LaserScan& scan) {
@@ -398,15 +417,13 @@ void RichMapper::Process(const LaserScan& scan) {
   if (graph_) optimizations_followed_ = graph_->statistics().optimizations;
   if (!*processed) {
     if (landed) {
-      layers_.Follow(newest);
+      FollowTrajectory();
       ++revision_;
     }
     return;
   }
   ++revision_;
-  // The rich layers follow the best trajectory: one node's readings while it only grows,
-  // a replay when the best particle changed or an optimisation moved the graph's readings.
-  layers_.Follow(newest);
+  FollowTrajectory();
   // Every few readings the checkpoint moves to the particles' common ancestor and what is older
   // is released: replays and memory stay bounded however long the mission.
   if (rbpf_ && options_.checkpoint_every_readings > 0 && this->processed() % options_.checkpoint_every_readings == 0) {

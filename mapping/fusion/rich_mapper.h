@@ -112,7 +112,8 @@ struct RichMapperOptions {
   // Every this many processed readings the rich layers' checkpoint moves to the particles'
   // common ancestor and older readings are released (0: never — memory and replay time then
   // grow with the mission; tests compare the two). The graph back end has no such ancestor:
-  // an optimisation may move every reading, so it keeps them all and draws the layers again.
+  // an optimisation may move every reading, so it keeps them all, and its own thread draws the
+  // layers again at the corrected poses.
   int checkpoint_every_readings = 16;
   Status Validate() const;
 };
@@ -189,6 +190,8 @@ class RichMapper {
   const InputErrors& errors() const { return errors_; }
   const RichMapperOptions& options() const { return options_; }
   int layer_rebuilds() const { return layers_.rebuilds(); }
+  // Layers drawn on the graph's optimisation thread and taken in as they landed.
+  int layers_adopted() const { return layers_.adopted(); }
 
  private:
   struct DetectionFrame {
@@ -201,6 +204,8 @@ class RichMapper {
   bool Ready(const LaserScan& scan) const;
   int Release(bool all);
   void Process(const LaserScan& scan);
+  void LetOptimizationsDrawLayers();
+  void FollowTrajectory();
 
   RichMapperOptions options_;
   std::shared_ptr<ObjectDetector> detector_;

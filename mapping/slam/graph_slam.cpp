@@ -412,26 +412,32 @@ std::vector<Rigid2> GraphSlam::BestTrajectory() const {
   return poses;
 }
 
-std::shared_ptr<const TrajectoryNode> GraphSlam::LiveNode(int node, std::shared_ptr<const TrajectoryNode> parent) const {
+namespace {
+
+std::shared_ptr<const TrajectoryNode> MakeNode(int index, double stamp_seconds, const Rigid2& pose,
+                                               std::shared_ptr<const LaserScan> scan, const NodeReadings& readings,
+                                               std::shared_ptr<const TrajectoryNode> parent) {
   auto n = std::make_shared<TrajectoryNode>();
-  n->index = resumed_count() + node;
-  n->stamp_seconds = nodes_[node].stamp_seconds;
-  n->pose = graph_.poses()[node];
-  n->scan = nodes_[node].scan;
-  n->readings = readings_[node];
+  n->index = index;
+  n->stamp_seconds = stamp_seconds;
+  n->pose = pose;
+  n->scan = std::move(scan);
+  n->readings = readings;
   n->parent = std::move(parent);
   return n;
+}
+
+}  // namespace
+
+std::shared_ptr<const TrajectoryNode> GraphSlam::LiveNode(int node, std::shared_ptr<const TrajectoryNode> parent) const {
+  return MakeNode(resumed_count() + node, nodes_[node].stamp_seconds, graph_.poses()[node], nodes_[node].scan,
+                  readings_[node], std::move(parent));
 }
 
 void GraphSlam::AppendLiveNode(int node) {
   InsertScan(*nodes_[node].scan, graph_.poses()[node], insertion_, &live_grid_);
   newest_node_ = LiveNode(node, newest_node_);
   drawn_poses_.push_back(graph_.poses()[node]);
-}
-
-void GraphSlam::RebuildLiveNodes() {
-  newest_node_ = resumed_newest_;
-  for (int i = 0; i < static_cast<int>(nodes_.size()); ++i) newest_node_ = LiveNode(i, newest_node_);
 }
 
 void GraphSlam::TryLoopClosure(int node, const PreparedScan& prepared) {
@@ -561,7 +567,13 @@ void GraphSlam::Optimization::Run() {
   }
   redrawn = !scans.empty() && (force_redraw || moved_meters >= redraw_above_meters);
   if (redrawn) {
-    for (std::size_t i = 0; i < scans.size(); ++i) InsertScan(*scans[i], graph.poses()[i], insertion, &grid);
+    newest_node = resumed_newest;
+    for (std::size_t i = 0; i < scans.size(); ++i) {
+      InsertScan(*scans[i], graph.poses()[i], insertion, &grid);
+      newest_node = MakeNode(first_index + static_cast<int>(i), stamps_seconds[i], graph.poses()[i], scans[i], readings[i],
+                             std::move(newest_node));
+    }
+    if (redraw) drawing = redraw(newest_node);
   }
   done.store(true, std::memory_order_release);
   done.notify_all();
@@ -574,7 +586,14 @@ bool GraphSlam::OptimizeGraph(bool force_redraw) {
   if (keep_live_map_) {
     job->grid = BaseGrid();
     job->insertion = insertion_;
-    for (const Node& n : nodes_) job->scans.push_back(n.scan);
+    for (const Node& n : nodes_) {
+      job->scans.push_back(n.scan);
+      job->stamps_seconds.push_back(n.stamp_seconds);
+    }
+    job->readings = readings_;
+    job->resumed_newest = resumed_newest_;
+    job->first_index = resumed_count();
+    job->redraw = redraw_;
     job->drawn_poses = drawn_poses_;
     job->redraw_above_meters = options_.graph.live_redraw_above_meters;
     job->force_redraw = force_redraw;
@@ -617,7 +636,7 @@ void GraphSlam::LandOptimization(double stamp_seconds) {
   ApplyOptimization(*landed);
 }
 
-void GraphSlam::ApplyOptimization(const Optimization& optimized) {
+void GraphSlam::ApplyOptimization(Optimization& optimized) {
   const int optimized_nodes = optimized.graph.node_count();
   const int count = static_cast<int>(nodes_.size());
   // Readings added while it ran move with the newest node it optimised: their motion since is
@@ -630,10 +649,15 @@ void GraphSlam::ApplyOptimization(const Optimization& optimized) {
   ++statistics_.optimizations;
   RebuildLocalMap();
   if (keep_live_map_ && optimized.redrawn) {
-    live_grid_ = optimized.grid;
-    for (int i = optimized_nodes; i < count; ++i) InsertScan(*nodes_[i].scan, graph_.poses()[i], insertion_, &live_grid_);
-    RebuildLiveNodes();
+    // The optimisation's thread drew everything it optimised; only what came since is left.
+    live_grid_ = std::move(optimized.grid);
+    newest_node_ = std::move(optimized.newest_node);
+    for (int i = optimized_nodes; i < count; ++i) {
+      InsertScan(*nodes_[i].scan, graph_.poses()[i], insertion_, &live_grid_);
+      newest_node_ = LiveNode(i, std::move(newest_node_));
+    }
     drawn_poses_ = graph_.poses();
+    landed_drawing_ = std::move(optimized.drawing);
   }
 }
 

@@ -18,11 +18,13 @@
 // done or, with `graph.optimization_lands_after_seconds`, at a scan that many seconds of stamps
 // on, so a run is the same whatever the thread).
 
+#include <any>
 #include <atomic>
 #include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "mapping/common/parallel_for.h"
@@ -54,6 +56,11 @@ struct GraphSlamStatistics {
 // It must run every job it is given: with optimization_lands_after_seconds the mapper may
 // wait for one.
 using BackgroundRunner = std::function<void(std::function<void()> job)>;
+
+// What else is drawn from every reading at its pose (the rich layers, mapping/fusion), given the
+// corrected trajectory's newest node. It runs on the optimisation's thread: it may read only the
+// nodes it is given and what it captured.
+using TrajectoryRedraw = std::function<std::any(const std::shared_ptr<const TrajectoryNode>& newest)>;
 
 class GraphSlam {
  public:
@@ -91,10 +98,18 @@ class GraphSlam {
   void Finish();
   // With keep_live_map: the map of every reading at its pose (corrected as optimisations land),
   // and the newest node of the trajectory, whose chain of parents holds every reading's pose,
-  // scan and readings. After an optimisation lands the chain is new from its first node, so
-  // what follows it (the rich layers) is drawn again from the corrected poses.
+  // scan and readings. After an optimisation lands the chain is new from its first node (drawn
+  // on the optimisation's thread, with what SetTrajectoryRedraw asked for), and only the readings
+  // added since hang below what it drew.
   const OccupancyGrid& grid() const { return live_grid_; }
   const std::shared_ptr<const TrajectoryNode>& newest_node() const { return newest_node_; }
+  // With keep_live_map: `redraw` runs in each optimisation that redraws the live grid, on its
+  // thread, and what it drew lands with it (TakeLandedDrawing), so that a landing costs the
+  // mapper the readings added since and not the whole mission.
+  void SetTrajectoryRedraw(TrajectoryRedraw redraw) { redraw_ = std::move(redraw); }
+  // The drawing of the optimisation taken in last, drawn up to a node of newest_node()'s chain;
+  // empty when it drew nothing or was taken already.
+  std::any TakeLandedDrawing() { return std::exchange(landed_drawing_, std::any()); }
   bool optimization_in_flight() const { return in_flight_ != nullptr; }
   // Poses of the processed readings, corrected, by node index (a resumed map's first).
   std::vector<Rigid2> BestTrajectory() const;
@@ -129,13 +144,23 @@ class GraphSlam {
   // stamps; with 0, at once offline or, in the background, at the first scan after it is done.
   struct Optimization {
     PoseGraph graph;
-    std::vector<std::shared_ptr<const LaserScan>> scans;  // to draw the grid, with keep_live_map
+    // With keep_live_map: each reading's scan, stamp and readings, to draw the grid and the
+    // trajectory's nodes again.
+    std::vector<std::shared_ptr<const LaserScan>> scans;
+    std::vector<double> stamps_seconds;
+    std::vector<NodeReadings> readings;
+    std::shared_ptr<const TrajectoryNode> resumed_newest;
+    int first_index = 0;
     std::vector<Rigid2> drawn_poses;  // where the live grid has each reading now
     double redraw_above_meters = 0.0;
     bool force_redraw = false;
     InsertionOptions insertion;
-    OccupancyGrid grid{0.05};
+    TrajectoryRedraw redraw;
+    // What it drew, when the readings moved enough (redrawn).
     bool redrawn = false;
+    OccupancyGrid grid{0.05};
+    std::shared_ptr<const TrajectoryNode> newest_node;
+    std::any drawing;
     double started_stamp_seconds = 0.0;
     std::atomic<bool> done{false};
     void Run();
@@ -144,10 +169,9 @@ class GraphSlam {
   // live map is drawn again however little the readings moved.
   bool OptimizeGraph(bool force_redraw = false);
   void LandOptimization(double stamp_seconds);
-  void ApplyOptimization(const Optimization& optimized);
+  void ApplyOptimization(Optimization& optimized);
   std::shared_ptr<const TrajectoryNode> LiveNode(int node, std::shared_ptr<const TrajectoryNode> parent) const;
   void AppendLiveNode(int node);
-  void RebuildLiveNodes();
   int resumed_count() const { return static_cast<int>(resumed_poses_.size()); }
   // The grid every drawing starts from: the saved one when resumed, else empty.
   OccupancyGrid BaseGrid() const { return resumed_grid_ ? *resumed_grid_ : OccupancyGrid(options_.resolution_meters); }
@@ -161,6 +185,8 @@ class GraphSlam {
   std::shared_ptr<const TrajectoryNode> newest_node_;
   std::vector<NodeReadings> readings_;  // by node, with keep_live_map
   std::vector<Rigid2> drawn_poses_;     // where live_grid_ and newest_node_ have each reading
+  TrajectoryRedraw redraw_;
+  std::any landed_drawing_;
   ScanMatcher matcher_;
   CorrelativeMatcher motion_matcher_;
   CorrelativeMatcher loop_matcher_;

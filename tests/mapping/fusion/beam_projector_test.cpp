@@ -118,6 +118,7 @@ TEST_CASE("Beams behind the camera, outside the image or without a return projec
 
 #include "mapping/fusion/object_fusion.h"
 #include "mapping/fusion/rich_map.h"
+#include "tests/support/grid_compare.h"
 
 namespace richmap {
 namespace {
@@ -183,7 +184,7 @@ TEST_CASE("TrajectoryLayers inserts only the new node while the trajectory grows
   layers.Follow(a);
   layers.Follow(b);
   layers.Follow(c);
-  CHECK(layers.rebuilds() == 1);  // only the first
+  CHECK(layers.rebuilds() == 0);  // the trajectory only grew
   const TemperatureGrid replayed = BuildTemperatureLayer(c.get(), 0.05, {});
   for (const Eigen::Vector2d& p : {Eigen::Vector2d(1.01, 0.01), Eigen::Vector2d(1.51, 0.01)}) {
     CHECK(layers.temperature().Get(layers.temperature().CellOf(p)).celsius == replayed.Get(replayed.CellOf(p)).celsius);
@@ -193,9 +194,35 @@ TEST_CASE("TrajectoryLayers inserts only the new node while the trajectory grows
   // Another particle's trajectory: replayed from scratch, the old one's readings gone.
   const auto other = node(2, 3.0, 70.0f, a);
   layers.Follow(other);
-  CHECK(layers.rebuilds() == 2);
+  CHECK(layers.rebuilds() == 1);
   CHECK_FALSE(layers.temperature().Get(layers.temperature().CellOf({1.51, 0.01})).known());
   CHECK(layers.temperature().Get(layers.temperature().CellOf({4.01, 0.01})).celsius == 70.0f);
+
+  SECTION("a drawing made elsewhere is taken in, and only the nodes after it are inserted") {
+    // As the graph's optimisation: the whole chain moved 1 m, drawn up to its second node.
+    const auto moved_a = node(0, 1.0, 20.0f, nullptr);
+    const auto moved_b = node(1, 1.0, 200.0f, moved_a);
+    const auto moved_c = node(2, 1.5, 50.0f, moved_b);
+    const auto newest = node(3, 2.0, 90.0f, moved_c);
+    TrajectoryLayers::Drawing drawing = layers.Drawer()(moved_b);
+    CHECK(drawing.newest == moved_b);
+    layers.Adopt(std::move(drawing));
+    layers.Follow(newest);
+    CHECK(layers.rebuilds() == 1);  // none more
+    CHECK(layers.adopted() == 1);
+    const TemperatureGrid replayed_moved = BuildTemperatureLayer(newest.get(), 0.05, {});
+    const int temperature_differ = testing::CellsThatDiffer(layers.temperature(), replayed_moved, [](const auto& x, const auto& y) {
+      return x.count == y.count && x.celsius == y.celsius;
+    });
+    const ObjectGrid replayed_objects = BuildObjectLayer(newest.get(), 0.05, {});
+    const int object_differ = testing::CellsThatDiffer(layers.objects(), replayed_objects, [](const auto& x, const auto& y) {
+      return x.hits == y.hits && x.observations == y.observations && x.object_class == y.object_class;
+    });
+    CHECK(temperature_differ == 0);
+    CHECK(object_differ == 0);
+    CHECK(layers.temperature().Get(layers.temperature().CellOf({3.01, 0.01})).celsius == 90.0f);
+    CHECK_FALSE(layers.temperature().Get(layers.temperature().CellOf({4.01, 0.01})).known());
+  }
 }
 
 }  // namespace
