@@ -37,8 +37,8 @@ std::vector<ProjectedBeam> BeamProjector::Project(const LaserScan& scan) const {
   const Eigen::Vector3d up = camera_from_laser_.linear() * Eigen::Vector3d::UnitZ();
   for (std::size_t i = 0; i < scan.beam_count(); ++i) {
     if (!scan.HasReturn(i) || scan.range_meters[i] > options_.max_range_meters) continue;
-    const double r = scan.range_meters[i], a = scan.BeamAngleRadians(i);
-    const Eigen::Vector3d point = camera_from_laser_ * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0);
+    const Eigen::Vector2d in_laser = scan.PointInLaser(i);
+    const Eigen::Vector3d point = camera_from_laser_ * Eigen::Vector3d(in_laser.x(), in_laser.y(), 0.0);
     const auto pixel = camera_.ProjectInside(point);
     if (!pixel) continue;
     projected.push_back({static_cast<int>(i), *pixel, point.z(), true});
@@ -51,8 +51,8 @@ std::vector<ProjectedBeam> BeamProjector::Project(const LaserScan& scan) const {
     for (const ProjectedBeam& near : projected) {
       if (near.depth_meters >= far.depth_meters - 0.05) continue;
       if (std::abs(near.pixel.x() - far.pixel.x()) > options_.occlusion_columns) continue;
-      const double r = scan.range_meters[near.beam], a = scan.BeamAngleRadians(near.beam);
-      const Eigen::Vector3d top = camera_from_laser_ * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0) + h * up;
+      const Eigen::Vector2d in_laser = scan.PointInLaser(static_cast<std::size_t>(near.beam));
+      const Eigen::Vector3d top = camera_from_laser_ * Eigen::Vector3d(in_laser.x(), in_laser.y(), 0.0) + h * up;
       const auto top_pixel = camera_.Project(top);
       // The near surface spans rows from top_pixel.y (its top) down to near.pixel.y (the laser plane).
       if (top_pixel && far.pixel.y() >= top_pixel->y() && far.pixel.y() <= near.pixel.y() + 1.0) {

@@ -11,8 +11,7 @@ namespace richmap {
 ObjectObservations FuseObjects(const LaserScan& scan, const std::vector<Detection>& detections,
                                const BeamProjector& projector, double object_depth_meters) {
   ObjectObservations observations;
-  const Rigid2 robot_from_laser{scan.robot_from_laser.x_meters, scan.robot_from_laser.y_meters,
-                                scan.robot_from_laser.yaw_radians};
+  const Rigid2 robot_from_laser = RobotFromLaser(scan);
   const std::vector<ProjectedBeam> beams = projector.Project(scan);
   // A box is a rectangle around the object: beside a bottle it also covers the wall behind.
   // The object is the nearest thing in its box, so only beams within object_depth_meters of
@@ -28,7 +27,7 @@ ObjectObservations FuseObjects(const LaserScan& scan, const std::vector<Detectio
   }
   for (const ProjectedBeam& b : beams) {
     if (!b.visible) continue;
-    const double r = scan.range_meters[b.beam], a = scan.BeamAngleRadians(b.beam);
+    const double r = scan.range_meters[b.beam];
     ObjectClass object_class = ObjectClass::kNone;
     float best = -1.0f;
     for (std::size_t d = 0; d < detections.size(); ++d) {
@@ -39,7 +38,7 @@ ObjectObservations FuseObjects(const LaserScan& scan, const std::vector<Detectio
         object_class = detection.object_class;
       }
     }
-    const Eigen::Vector2d point = robot_from_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+    const Eigen::Vector2d point = robot_from_laser * scan.PointInLaser(static_cast<std::size_t>(b.beam));
     observations.push_back({point.cast<float>(), object_class});
   }
   return observations;

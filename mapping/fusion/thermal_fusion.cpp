@@ -7,8 +7,7 @@ namespace richmap {
 
 ThermalObservations FuseThermal(const LaserScan& scan, const ThermalFrame& frame, const BeamProjector& projector) {
   ThermalObservations observations;
-  const Rigid2 robot_from_laser{scan.robot_from_laser.x_meters, scan.robot_from_laser.y_meters,
-                                scan.robot_from_laser.yaw_radians};
+  const Rigid2 robot_from_laser = RobotFromLaser(scan);
   const std::size_t n = scan.beam_count();
   // A neighbour that jumps in range by more than this (or has no echo) marks a silhouette.
   auto at_silhouette = [&](std::size_t i) {
@@ -25,8 +24,7 @@ ThermalObservations FuseThermal(const LaserScan& scan, const ThermalFrame& frame
     if (at_silhouette(static_cast<std::size_t>(b.beam))) continue;
     const std::optional<float> celsius = SampleTemperatureCelsius(frame, b.pixel);
     if (!celsius) continue;
-    const double r = scan.range_meters[b.beam], a = scan.BeamAngleRadians(b.beam);
-    const Eigen::Vector2d point = robot_from_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a));
+    const Eigen::Vector2d point = robot_from_laser * scan.PointInLaser(static_cast<std::size_t>(b.beam));
     observations.push_back({point.cast<float>(), *celsius});
   }
   return observations;

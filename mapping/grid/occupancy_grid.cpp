@@ -21,10 +21,6 @@ void Clamp(int clamp_visits, OccupancyCell* c) {
 
 }  // namespace
 
-Rigid2 RobotFromLaser(const LaserScan& scan) {
-  return Rigid2{scan.robot_from_laser.x_meters, scan.robot_from_laser.y_meters, scan.robot_from_laser.yaw_radians};
-}
-
 void InsertScan(const LaserScan& scan, const Rigid2& map_from_robot, const InsertionOptions& options,
                 OccupancyGrid* grid) {
   const Rigid2 map_from_laser = map_from_robot * RobotFromLaser(scan);

@@ -42,8 +42,6 @@ void InsertScan(const LaserScan& scan, const Rigid2& map_from_robot, const Inser
 // Mean hit point of a cell in the map frame (the cell centre if it has no hits).
 Eigen::Vector2d HitMean(const OccupancyGrid& grid, const Eigen::Vector2i& cell);
 
-// The planar laser pose on the robot.
-Rigid2 RobotFromLaser(const LaserScan& scan);
 
 // Renders the grid, cropped to its tiles, as a row-major image with the top row north:
 // 0 = always hit .. 254 = always free, `unknown_value` for cells never seen.

@@ -2,6 +2,7 @@
 // LaserScan: one planar sweep of a range finder, as every source (simulator, replay, driver)
 // delivers it.
 
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -34,12 +35,22 @@ struct LaserScan {
   double BeamAngleRadians(std::size_t beam) const {
     return angle_min_radians + angle_increment_radians * static_cast<double>(beam);
   }
+  // Where the beam ends, in the laser's frame.
+  Eigen::Vector2d PointInLaser(std::size_t beam) const {
+    const double a = BeamAngleRadians(beam), r = range_meters[beam];
+    return {r * std::cos(a), r * std::sin(a)};
+  }
   // A beam counts as a return only inside [min, max] and not equal to the no-return code.
   bool HasReturn(std::size_t beam) const {
     const float r = range_meters[beam];
     return r != no_return_meters && r >= min_range_meters && r <= max_range_meters;
   }
 };
+
+// The laser's planar pose on the robot.
+inline Rigid2 RobotFromLaser(const LaserScan& scan) {
+  return Rigid2{scan.robot_from_laser.x_meters, scan.robot_from_laser.y_meters, scan.robot_from_laser.yaw_radians};
+}
 
 // Rejects scans that would corrupt a map: no beams, NaN/inf/negative ranges, absurd
 // geometry. The message names the offending field and beam.

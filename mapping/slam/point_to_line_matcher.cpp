@@ -29,8 +29,7 @@ std::vector<Eigen::Vector2d> Endpoints(const LaserScan& scan, double max_range_m
   const Rigid2 robot_from_laser = RobotFromLaser(scan);
   for (std::size_t i = 0; i < scan.beam_count(); i += static_cast<std::size_t>(stride)) {
     if (!scan.HasReturn(i) || scan.range_meters[i] > max_range_meters) continue;
-    const double r = scan.range_meters[i], a = scan.BeamAngleRadians(i);
-    points.push_back(robot_from_laser * Eigen::Vector2d(r * std::cos(a), r * std::sin(a)));
+    points.push_back(robot_from_laser * scan.PointInLaser(i));
   }
   return points;
 }
