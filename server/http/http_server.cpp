@@ -52,6 +52,8 @@ struct Hub {
   LiveSources live;
   std::optional<asio::ssl::context> tls;  // set when a certificate was given
   std::atomic<int> connections{0};
+  asio::thread_pool* handler_pool = nullptr;  // the server's; outlives every session's use of it
+  std::atomic<int> requests_in_flight{0};
   TileTable tiles;
   std::uint64_t snapshot_version = 0;
   std::set<std::shared_ptr<Viewer>> viewers;
@@ -308,13 +310,25 @@ class HttpSession : public std::enable_shared_from_this<HttpSession<Stream>> {
       std::make_shared<MjpegSession<Stream>>(std::move(stream_), slot_.shared(), feed)->Start();
       return;
     }
-    HttpResponse response;
-    try {
-      response = hub().handler(request);
-    } catch (const std::exception& e) {
-      response = JsonError(500, std::string("internal error: ") + e.what());
+    const unsigned version = req.version();
+    const bool keep_alive = req.keep_alive();
+    if (hub().requests_in_flight.fetch_add(1) >= hub().options.max_requests_in_flight) {
+      hub().requests_in_flight.fetch_sub(1);
+      return Reply(Convert(JsonError(503, "busy: too many requests in progress, try again"), version, keep_alive));
     }
-    Reply(Convert(response, req.version(), req.keep_alive()));
+    asio::post(*hub().handler_pool, [self = this->shared_from_this(), request = std::move(request), version, keep_alive] {
+      HttpResponse response;
+      try {
+        response = self->hub().handler(request);
+      } catch (const std::exception& e) {
+        response = JsonError(500, std::string("internal error: ") + e.what());
+      }
+      // Back on the io thread, where the stream lives.
+      asio::post(self->stream_.get_executor(), [self, res = Convert(response, version, keep_alive)]() mutable {
+        self->hub().requests_in_flight.fetch_sub(1);
+        self->Reply(std::move(res));
+      });
+    });
   }
 
   static http::response<http::string_body> Convert(const HttpResponse& r, unsigned version, bool keep_alive) {
@@ -385,7 +399,13 @@ class DetectSession : public std::enable_shared_from_this<DetectSession> {
 class HttpServer::Impl : public std::enable_shared_from_this<HttpServer::Impl> {
  public:
   Impl(const HttpServerOptions& options, HttpHandler handler, LiveSources live)
-      : hub_(std::make_shared<Hub>()), acceptor_(io_), tile_timer_(io_), pose_timer_(io_), status_timer_(io_) {
+      : hub_(std::make_shared<Hub>()),
+        acceptor_(io_),
+        tile_timer_(io_),
+        pose_timer_(io_),
+        status_timer_(io_),
+        handler_pool_(static_cast<std::size_t>(std::max(1, options.handler_threads))) {
+    hub_->handler_pool = &handler_pool_;
     hub_->options = options;
     hub_->handler = std::move(handler);
     hub_->live = std::move(live);
@@ -430,6 +450,7 @@ class HttpServer::Impl : public std::enable_shared_from_this<HttpServer::Impl> {
     if (stopped_.exchange(true)) return;
     io_.stop();
     if (thread_.joinable()) thread_.join();
+    handler_pool_.join();  // a handler still running ends; its reply is never sent
     hub_->viewers.clear();  // sessions hold the hub: break the cycle
     hub_->mjpeg_viewers.clear();
   }
@@ -525,12 +546,15 @@ class HttpServer::Impl : public std::enable_shared_from_this<HttpServer::Impl> {
   std::thread thread_;
   std::atomic<bool> stopped_{false};
   int port_ = 0;
+  asio::thread_pool handler_pool_;  // after io_: destroyed, and so joined, before it
 };
 
 Status HttpServerOptions::Validate() const {
   if (port < 0 || port > 65535) return Status::Error("server: --port must be 0..65535");
   if (max_connections < 1) return Status::Error("server: max_connections must be >= 1");
   if (request_timeout_seconds < 1) return Status::Error("server: request_timeout_seconds must be >= 1");
+  if (handler_threads < 1 || handler_threads > 64) return Status::Error("server: handler_threads must be 1..64");
+  if (max_requests_in_flight < 1) return Status::Error("server: max_requests_in_flight must be >= 1");
   if (!(tile_rate_hz > 0.0 && tile_rate_hz <= 100.0)) return Status::Error("server: --tile-rate must be in (0, 100] Hz");
   return Status::Ok();
 }

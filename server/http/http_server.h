@@ -2,7 +2,10 @@
 // HttpServer: Boost.Beast HTTP and WebSocket (at /ws) on one port, with bounded request
 // sizes and timeouts so a hostile or dead client costs bounded memory and time. Runs its
 // own io_context thread; every session and the broadcaster live on it, so the per-viewer
-// state needs no locks. Only this file's .cpp includes Beast/Asio.
+// state needs no locks. A plain request's handler runs on a small pool of its own threads:
+// drawing a plan or encoding a large map takes a fraction of a second, and the viewers'
+// tiles, poses and camera feeds must not wait for it. Only this file's .cpp includes
+// Beast/Asio.
 
 #include <functional>
 #include <memory>
@@ -25,6 +28,11 @@ struct HttpServerOptions {
   int request_timeout_seconds = 15;  // slowloris: a request must arrive whole in this time
   int websocket_idle_timeout_seconds = 20;  // pings keep live peers; a dead one is dropped
   int max_connections = 256;
+  // Plain requests' handlers: the threads they run on, and how many may be running or waiting
+  // for one; past that, a request is answered 503 at once (a client hammering plan exports
+  // cannot queue unbounded work).
+  int handler_threads = 2;
+  int max_requests_in_flight = 8;
   double tile_rate_hz = 5.0;  // map tile updates are coalesced to this rate
   double pose_rate_hz = 10.0;
   double status_rate_hz = 1.0;
@@ -62,6 +70,7 @@ struct ServerCounters {
 
 class HttpServer {
  public:
+  // `handler` answers plain requests, on the handler threads: several may run at once.
   HttpServer(const HttpServerOptions& options, HttpHandler handler, LiveSources live = {});
   ~HttpServer();
   HttpServer(const HttpServer&) = delete;

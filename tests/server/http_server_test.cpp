@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <future>
 
 #include <catch2/catch.hpp>
 
@@ -15,6 +16,14 @@
 
 namespace richmap::server {
 namespace {
+
+// On loopback, on any free port.
+HttpServerOptions LoopbackOptions() {
+  HttpServerOptions options;
+  options.address = "127.0.0.1";
+  options.port = 0;
+  return options;
+}
 
 // A blocking loopback client: sends bytes, reads until the server closes or `limit` bytes.
 std::string Exchange(int port, const std::string& request, std::size_t limit = 1 << 20) {
@@ -38,9 +47,7 @@ std::string Exchange(int port, const std::string& request, std::size_t limit = 1
 }
 
 TEST_CASE("HttpServer answers on loopback, limits request size, and survives garbage", "[server]") {
-  HttpServerOptions options;
-  options.address = "127.0.0.1";
-  options.port = 0;
+  HttpServerOptions options = LoopbackOptions();
   HttpServer server(options, [](const HttpRequest& r) {
     HttpResponse response;
     response.body = "{\"path\":\"" + r.Path() + "\"}";
@@ -108,11 +115,86 @@ const char* kUpgrade =
     "GET /ws HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
     "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n";
 
+// Sends a request on a new connection and returns it, unread.
+int SendRequest(int port, const std::string& request) {
+  const int fd = testing::ConnectLoopback(port);
+  // A server that never answers fails the test instead of hanging it.
+  timeval timeout{30, 0};
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof(timeout));
+  REQUIRE(send(fd, request.data(), request.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(request.size()));
+  return fd;
+}
+
+std::string ReadResponse(int fd) {
+  std::string response;
+  char buffer[4096];
+  for (ssize_t n; (n = recv(fd, buffer, sizeof(buffer), 0)) > 0;) response.append(buffer, static_cast<std::size_t>(n));
+  close(fd);
+  return response;
+}
+
+TEST_CASE("A slow request (a plan being drawn) holds up neither other requests nor the server, and too many are refused",
+          "[server]") {
+  HttpServerOptions options = LoopbackOptions();
+  options.handler_threads = 2;
+  options.max_requests_in_flight = 2;
+  std::promise<void> slow_entered, release_slow;
+  std::shared_future<void> released = release_slow.get_future().share();
+  HttpServer server(options, [&](const HttpRequest& r) {
+    HttpResponse response;
+    if (r.Path() == "/slow") {
+      slow_entered.set_value();
+      released.wait();
+    }
+    response.body = "{\"path\":\"" + r.Path() + "\"}";
+    return response;
+  });
+  REQUIRE(server.Start().ok());
+  const int slow = SendRequest(server.port(), "GET /slow HTTP/1.1\r\nConnection: close\r\n\r\n");
+  slow_entered.get_future().wait();  // its handler is running, and will not return until released
+
+  // Answered while the slow one is still being handled.
+  const std::string fast = ReadResponse(SendRequest(server.port(), "GET /fast HTTP/1.1\r\nConnection: close\r\n\r\n"));
+  CHECK_THAT(fast, Catch::StartsWith("HTTP/1.1 200"));
+  CHECK_THAT(fast, Catch::Contains("/fast"));
+
+  // Past the bound, refused at once rather than queued.
+  std::promise<void> second_entered;
+  HttpServer bounded(
+      [&] {
+        HttpServerOptions o = options;
+        o.max_requests_in_flight = 1;
+        return o;
+      }(),
+      [&](const HttpRequest& r) {
+        if (r.Path() == "/slow") {
+          second_entered.set_value();
+          released.wait();
+        }
+        return HttpResponse{};
+      });
+  REQUIRE(bounded.Start().ok());
+  const int bounded_slow = SendRequest(bounded.port(), "GET /slow HTTP/1.1\r\nConnection: close\r\n\r\n");
+  second_entered.get_future().wait();
+  const std::string busy = ReadResponse(SendRequest(bounded.port(), "GET /fast HTTP/1.1\r\nConnection: close\r\n\r\n"));
+  CHECK_THAT(busy, Catch::StartsWith("HTTP/1.1 503"));
+  CHECK_THAT(busy, Catch::Contains("busy"));
+
+  release_slow.set_value();
+  const std::string slow_response = ReadResponse(slow);
+  CHECK_THAT(slow_response, Catch::StartsWith("HTTP/1.1 200"));
+  CHECK_THAT(slow_response, Catch::Contains("/slow"));
+  CHECK_THAT(ReadResponse(bounded_slow), Catch::StartsWith("HTTP/1.1 200"));
+  // Once the slow one is done, the bounded server takes requests again.
+  CHECK_THAT(ReadResponse(SendRequest(bounded.port(), "GET /again HTTP/1.1\r\nConnection: close\r\n\r\n")),
+             Catch::StartsWith("HTTP/1.1 200"));
+  bounded.Stop();
+  server.Stop();
+}
+
 TEST_CASE("Hostile clients are closed: a huge WebSocket message, garbage frames, a slowloris, 1000 connections",
           "[server][hostile]") {
-  HttpServerOptions options;
-  options.address = "127.0.0.1";
-  options.port = 0;
+  HttpServerOptions options = LoopbackOptions();
   options.request_timeout_seconds = 1;
   options.max_connections = 64;
   LiveSources live;
@@ -198,9 +280,7 @@ Message FakeFrame(const std::string& jpeg) {
 }
 
 TEST_CASE("The camera feeds are also served as multipart MJPEG over HTTP", "[server]") {
-  HttpServerOptions options;
-  options.address = "127.0.0.1";
-  options.port = 0;
+  HttpServerOptions options = LoopbackOptions();
   HttpServer server(options, [](const HttpRequest&) { return HttpResponse{}; });
   REQUIRE(server.Start().ok());
   server.PublishVideo(0, FakeFrame("JPEG-ONE"));  // kept as the latest: a new client gets it at once
