@@ -579,7 +579,7 @@ void GraphSlam::Optimization::Run() {
   done.notify_all();
 }
 
-bool GraphSlam::OptimizeGraph(bool force_redraw) {
+bool GraphSlam::OptimizeGraph(bool final) {
   if (in_flight_) return false;  // one at a time: the closures since wait for the next
   auto job = std::make_shared<Optimization>();
   job->graph = graph_;
@@ -596,15 +596,15 @@ bool GraphSlam::OptimizeGraph(bool force_redraw) {
     job->redraw = redraw_;
     job->drawn_poses = drawn_poses_;
     job->redraw_above_meters = options_.graph.live_redraw_above_meters;
-    job->force_redraw = force_redraw;
+    job->force_redraw = final;
   }
   last_optimized_node_ = static_cast<int>(nodes_.size()) - 1;
   closures_since_optimization_ = 0;
   job->started_stamp_seconds = last_scan_stamp_seconds_;  // the scan being added
   const double lands_after = options_.graph.optimization_lands_after_seconds;
-  if (!background_) {
+  if (final || !background_) {
     job->Run();
-    if (lands_after <= 0.0) {
+    if (final || lands_after <= 0.0) {
       ApplyOptimization(*job);
       return true;
     }
@@ -667,10 +667,7 @@ void GraphSlam::Finish() {
   const bool was_running = in_flight_ != nullptr;
   in_flight_.reset();
   if (closures_since_optimization_ > 0 || was_running) {
-    BackgroundRunner background = std::move(background_);
-    background_ = {};
-    OptimizeGraph(/*force_redraw=*/true);
-    background_ = std::move(background);
+    OptimizeGraph(/*final=*/true);
   }
 }
 

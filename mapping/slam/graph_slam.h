@@ -165,9 +165,10 @@ class GraphSlam {
     std::atomic<bool> done{false};
     void Run();
   };
-  // True when the result was taken in now (the local map then rebuilt). `force_redraw`: the
-  // live map is drawn again however little the readings moved.
-  bool OptimizeGraph(bool force_redraw = false);
+  // True when the result was taken in now (the local map then rebuilt). `final`: in place and
+  // taken in now whatever the options say (Finish: no scan will come to land it at), and the
+  // live map drawn again however little the readings moved.
+  bool OptimizeGraph(bool final = false);
   void LandOptimization(double stamp_seconds);
   void ApplyOptimization(Optimization& optimized);
   std::shared_ptr<const TrajectoryNode> LiveNode(int node, std::shared_ptr<const TrajectoryNode> parent) const;

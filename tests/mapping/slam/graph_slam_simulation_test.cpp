@@ -264,6 +264,9 @@ TEST_CASE("Graph SLAM can take in optimisations at a point fixed by the stamps, 
     OccupancyGrid grid{0.05};
     GraphSlamStatistics statistics;
     int landed_while_mapping = 0;
+    bool in_flight_after_finish = true;
+    int finish_optimizations = 0;
+    GridDifference final_grid_against_map;
   };
   const auto map = [&](BackgroundRunner runner, const std::function<void()>& before_scan) {
     sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), testing::LaserAndOdometryOnly(), 5);
@@ -283,6 +286,10 @@ TEST_CASE("Graph SLAM can take in optimisations at a point fixed by the stamps, 
     // The live grid before Finish(): what the console shows, every landing in it.
     run.grid = slam.grid();
     slam.Finish();
+    // No scan will come to land Finish()'s optimisation at: it is taken in there.
+    run.in_flight_after_finish = slam.optimization_in_flight();
+    run.finish_optimizations = slam.statistics().optimizations - optimizations_before;
+    run.final_grid_against_map = CompareGrids(slam.Map(), slam.grid());
     run.trajectory = slam.BestTrajectory();
     run.statistics = slam.statistics();
     return run;
@@ -298,6 +305,11 @@ TEST_CASE("Graph SLAM can take in optimisations at a point fixed by the stamps, 
                                     << " times");
   CHECK(offline.landed_while_mapping >= 2);
   CHECK(offline.statistics.optimization_waits == 0);
+  for (const Run* run : {&offline, &early, &late}) {
+    CHECK_FALSE(run->in_flight_after_finish);
+    CHECK(run->finish_optimizations == 1);
+    CHECK(run->final_grid_against_map.differing_cells == 0);
+  }
   CHECK(early.statistics.optimization_waits == 0);
   for (const Run* run : {&early, &late}) {
     CHECK(run->landed_while_mapping == offline.landed_while_mapping);
