@@ -548,7 +548,12 @@ int RunServe(const std::vector<std::string>& args) {
       }
       j["mapper"] = {{"scans", snap->scans}, {"processed", snap->processed}, {"particles", snap->particles},
                      {"neff", snap->neff}, {"dropped", mapper.dropped()}, {"queue_depth", mapper.queue_depth()},
-                     {"map_version", snap->version}};
+                     {"map_version", snap->version}, {"backend", snap->graph ? "graph" : "rbpf"}};
+      if (snap->graph) {
+        j["mapper"]["graph"] = {{"loop_searches", snap->graph->loop_searches}, {"loop_closures", snap->graph->loop_closures},
+                                {"optimizations", snap->graph->optimizations},
+                                {"optimization_waits", snap->graph->optimization_waits}};
+      }
       if (detection_worker) {
         const DetectionWorkerCounters d = detection_worker->counters();
         j["detector"] = {{"models", fusion->detector_description}, {"frames", d.submitted}, {"detected", d.detected},

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ struct MapSnapshot {
   std::shared_ptr<const TrajectoryNode> best_node;
   int scans = 0, processed = 0, particles = 0;
   double neff = 0.0;
+  // The graph back end's (null for the filter): loops closed, corrections landed.
+  std::optional<GraphSlamStatistics> graph;
 };
 
 using SnapshotPtr = std::shared_ptr<const MapSnapshot>;
@@ -51,6 +54,7 @@ inline std::shared_ptr<MapSnapshot> SnapshotOf(const RichMapper& mapper, std::ui
   // One trajectory, certain of itself as far as a particle count can say.
   snapshot->particles = mapper.rbpf() ? mapper.rbpf()->particle_count() : 1;
   snapshot->neff = mapper.rbpf() ? mapper.rbpf()->statistics().last_neff : 1.0;
+  if (mapper.graph()) snapshot->graph = mapper.graph()->statistics();
   return snapshot;
 }
 

@@ -330,3 +330,32 @@ TEST_CASE("A mapper resumed from a saved map goes on mapping where it stood", "[
 
 }  // namespace
 }  // namespace richmap::server
+
+namespace richmap::server {
+namespace {
+
+// The console's mapper row reads these: the filter's particles, or the graph's closures.
+TEST_CASE("A snapshot says what its back end knows of itself", "[server]") {
+  const sim::SimulatorOptions sim_options = SimOptions();
+  RichMapperOptions filter_options = MapperOptions(sim_options);
+  RichMapperOptions graph_options = filter_options;
+  graph_options.backend = SlamBackend::kGraph;
+  RichMapper filter(filter_options), graph(graph_options);
+  sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), sim_options, 3);
+  while (simulator.now_seconds() < 20.0) {
+    for (const SensorMessage& m : simulator.Step()) {
+      REQUIRE(filter.Add(m).ok());
+      REQUIRE(graph.Add(m).ok());
+    }
+  }
+  const MapSnapshot of_filter = Published(filter, 1), of_graph = Published(graph, 1);
+  CHECK(of_filter.particles == 8);
+  CHECK_FALSE(of_filter.graph.has_value());
+  REQUIRE(of_graph.graph.has_value());
+  CHECK(of_graph.graph->processed == of_graph.processed);
+  CHECK(of_graph.processed > 10);
+  CHECK(of_graph.graph->loop_closures <= of_graph.graph->loop_searches);
+}
+
+}  // namespace
+}  // namespace richmap::server

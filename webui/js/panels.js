@@ -24,8 +24,12 @@ export function showStatus(status) {
       `${d.messages} frames, ${d.frames_dropped} dropped${d.last_error ? ` — ${d.last_error}` : ''}`]);
   }
   if (status.mapper) {
-    rows.push(['Mapper', `${status.mapper.processed}/${status.mapper.scans} scans, ` +
-      `${status.mapper.particles} particles, Neff ${status.mapper.neff.toFixed(1)}, dropped ${status.mapper.dropped}`]);
+    // The graph has no particles: what it says of itself is the loops it closed.
+    const graph = status.mapper.graph;
+    const slam = graph
+      ? `graph: ${graph.loop_closures} loop closures of ${graph.loop_searches} searches, ${graph.optimizations} corrections`
+      : `${status.mapper.particles} particles, Neff ${status.mapper.neff.toFixed(1)}`;
+    rows.push(['Mapper', `${status.mapper.processed}/${status.mapper.scans} scans, ${slam}, dropped ${status.mapper.dropped}`]);
   }
   // The saved map (serve --state): a save that fails must be seen, since a crash would then
   // lose what was mapped since the last good one.
