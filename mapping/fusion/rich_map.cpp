@@ -44,6 +44,13 @@ void InsertObjects(const TrajectoryNode& node, const ObjectLayerOptions& options
   }
 }
 
+// One node's readings into both layers: what every follow, replay and checkpoint does.
+void InsertNode(const TrajectoryNode& node, const TemperatureLayerOptions& temperature_options,
+                const ObjectLayerOptions& object_options, TemperatureGrid* temperature, ObjectGrid* objects) {
+  InsertTemperatures(node, temperature_options, temperature);
+  InsertObjects(node, object_options, objects);
+}
+
 }  // namespace
 
 TrajectoryLayers::TrajectoryLayers(double resolution_meters, const TemperatureLayerOptions& temperature,
@@ -56,8 +63,7 @@ TrajectoryLayers::TrajectoryLayers(double resolution_meters, const TemperatureLa
       checkpoint_objects_(resolution_meters) {}
 
 void TrajectoryLayers::Insert(const TrajectoryNode& node) {
-  InsertTemperatures(node, temperature_options_, &temperature_);
-  InsertObjects(node, object_options_, &objects_);
+  InsertNode(node, temperature_options_, object_options_, &temperature_, &objects_);
 }
 
 // The nodes after `after` (exclusive; null: from the first) up to `newest`, oldest first.
@@ -88,8 +94,7 @@ static TrajectoryLayers::Drawing DrawSince(const TrajectoryNode* checkpoint, con
   TrajectoryLayers::Drawing drawing{from_checkpoint ? checkpoint_temperature : TemperatureGrid(resolution_meters),
                                     from_checkpoint ? checkpoint_objects : ObjectGrid(resolution_meters), newest};
   for (const TrajectoryNode* node : chain) {
-    InsertTemperatures(*node, temperature_options, &drawing.temperature);
-    InsertObjects(*node, object_options, &drawing.objects);
+    InsertNode(*node, temperature_options, object_options, &drawing.temperature, &drawing.objects);
   }
   return drawing;
 }
@@ -133,8 +138,7 @@ void TrajectoryLayers::Advance(const std::shared_ptr<const TrajectoryNode>& ance
   const std::vector<const TrajectoryNode*> chain = NodesSince(checkpoint_.get(), ancestor.get(), &is_ancestor);
   if (!is_ancestor) return;  // not later than the checkpoint on its line: nothing to fold in
   for (const TrajectoryNode* node : chain) {
-    InsertTemperatures(*node, temperature_options_, &checkpoint_temperature_);
-    InsertObjects(*node, object_options_, &checkpoint_objects_);
+    InsertNode(*node, temperature_options_, object_options_, &checkpoint_temperature_, &checkpoint_objects_);
   }
   checkpoint_ = ancestor;
 }
