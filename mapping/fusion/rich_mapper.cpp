@@ -338,6 +338,11 @@ std::shared_ptr<const TrajectoryNode> RichMapper::newest_node() const {
   return rbpf_ ? rbpf_->particle(rbpf_->best_particle()).node : graph_->newest_node();
 }
 
+Status RichMapper::SetLandingPlan(std::vector<OptimizationLanding> plan) {
+  if (!graph_) return Status::Error("landing plan: only the graph back end optimises");
+  return graph_->SetLandingPlan(std::move(plan));
+}
+
 std::vector<Rigid2> RichMapper::trajectory() const { return rbpf_ ? rbpf_->BestTrajectory() : graph_->BestTrajectory(); }
 int RichMapper::scans() const { return rbpf_ ? rbpf_->statistics().scans : graph_->statistics().scans; }
 int RichMapper::processed() const { return rbpf_ ? rbpf_->statistics().processed : graph_->statistics().processed; }

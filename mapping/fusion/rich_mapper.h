@@ -160,6 +160,11 @@ class RichMapper {
   // every particle at the saved best one (RbpfSlam::Resume), or the graph's new readings over
   // the saved map (GraphSlam::Resume).
   Status Resume(const SavedMap& saved);
+  // The graph back end's landings (GraphSlam::TakeLandings, SetLandingPlan): a live run's, for
+  // its recording; and, before the first message, a replay's plan to take them in at the same
+  // scans. The filter has none, and refuses a plan.
+  std::vector<OptimizationLanding> TakeLandings() { return graph_ ? graph_->TakeLandings() : std::vector<OptimizationLanding>{}; }
+  Status SetLandingPlan(std::vector<OptimizationLanding> plan);
 
   // The back end in use: exactly one of these is not null.
   const RbpfSlam* rbpf() const { return rbpf_.get(); }

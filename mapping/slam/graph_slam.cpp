@@ -601,11 +601,15 @@ bool GraphSlam::OptimizeGraph(bool final) {
   last_optimized_node_ = static_cast<int>(nodes_.size()) - 1;
   closures_since_optimization_ = 0;
   job->started_stamp_seconds = last_scan_stamp_seconds_;  // the scan being added
-  const double lands_after = options_.graph.optimization_lands_after_seconds;
-  if (final || !background_) {
+  job->started_at_scan = statistics_.scans;
+  if (!final) job->planned_landing_scan = PlannedLanding(job->started_at_scan);
+  const bool at_once = final || (job->planned_landing_scan == 0 ? options_.graph.optimization_lands_after_seconds <= 0.0 && !background_
+                                                                : job->planned_landing_scan == job->started_at_scan);
+  if (at_once || !background_) {
     job->Run();
-    if (final || lands_after <= 0.0) {
+    if (at_once) {
       ApplyOptimization(*job);
+      if (!final) landings_.push_back({job->started_at_scan, job->started_at_scan});
       return true;
     }
     in_flight_ = job;  // done, and taken in where a background one would be
@@ -616,11 +620,55 @@ bool GraphSlam::OptimizeGraph(bool final) {
   return false;
 }
 
+int GraphSlam::PlannedLanding(int scan) {
+  if (!landing_plan_ || landing_plan_left_) return 0;
+  const std::vector<OptimizationLanding>& plan = *landing_plan_;
+  if (landing_plan_next_ == plan.size()) return -1;  // the live run ended with this one in flight
+  if (plan[landing_plan_next_].started_at_scan == scan) return plan[landing_plan_next_++].landed_at_scan;
+  // The live run started none here, or one earlier that this run did not: it saw other input.
+  landing_plan_left_ = true;
+  ++statistics_.landing_plan_misses;
+  return 0;
+}
+
+Status GraphSlam::SetLandingPlan(std::vector<OptimizationLanding> plan) {
+  if (!nodes_.empty()) {
+    return Status::Error("landing plan: set before the first scan");
+  }
+  int previous_landed = 0;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const OptimizationLanding& l = plan[i];
+    const std::string which = "landing plan: landing " + std::to_string(i + 1) + " ";
+    if (l.started_at_scan < 1) return Status::Error(which + "starts at scan " + std::to_string(l.started_at_scan) + ": scans count from 1");
+    if (l.landed_at_scan < l.started_at_scan) {
+      return Status::Error(which + "lands at scan " + std::to_string(l.landed_at_scan) + ", before it starts (scan " +
+                           std::to_string(l.started_at_scan) + ")");
+    }
+    // One at a time: the next starts at the earliest in the scan the last landed at.
+    if (l.started_at_scan < previous_landed) {
+      return Status::Error(which + "starts at scan " + std::to_string(l.started_at_scan) + ", before the one before it landed (scan " +
+                           std::to_string(previous_landed) + ")");
+    }
+    previous_landed = l.landed_at_scan;
+  }
+  landing_plan_ = std::move(plan);
+  landing_plan_next_ = 0;
+  landing_plan_left_ = false;
+  return Status::Ok();
+}
+
 void GraphSlam::LandOptimization(double stamp_seconds) {
   if (!in_flight_) return;
+  const int scan = statistics_.scans + 1;  // the one being added
   const double lands_after = options_.graph.optimization_lands_after_seconds;
   const double since = stamp_seconds - in_flight_->started_stamp_seconds;
-  if (lands_after > 0.0) {
+  if (const int planned = in_flight_->planned_landing_scan; planned != 0) {
+    if (planned < 0 || scan < planned) return;
+    if (!in_flight_->done.load(std::memory_order_acquire)) {
+      ++statistics_.optimization_waits;
+      in_flight_->done.wait(false, std::memory_order_acquire);
+    }
+  } else if (lands_after > 0.0) {
     // A stamp before the start (a log restarting its clock) lands it too: the later one might
     // never come.
     if (since < lands_after && since >= 0.0) return;
@@ -634,6 +682,7 @@ void GraphSlam::LandOptimization(double stamp_seconds) {
   const std::shared_ptr<Optimization> landed = std::move(in_flight_);
   in_flight_.reset();
   ApplyOptimization(*landed);
+  landings_.push_back({landed->started_at_scan, scan});
 }
 
 void GraphSlam::ApplyOptimization(Optimization& optimized) {

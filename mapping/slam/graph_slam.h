@@ -31,6 +31,7 @@
 #include "mapping/grid/occupancy_grid.h"
 #include "mapping/sensor/laser_scan.h"
 #include "mapping/slam/correlative_matcher.h"
+#include "mapping/slam/optimization_landing.h"
 #include "mapping/slam/point_to_line_matcher.h"
 #include "mapping/slam/pose_graph.h"
 #include "mapping/slam/rbpf_slam.h"
@@ -49,6 +50,7 @@ struct GraphSlamStatistics {
   int loop_degenerate = 0;     // with odometry, matches refused: blind along a direction (a plain corridor)
   int optimizations = 0;
   int optimization_waits = 0;  // landings that found the background thread not yet done
+  int landing_plan_misses = 0;  // with SetLandingPlan: optimisations the plan did not foresee (the input differs)
   double map_megabytes = 0.0;  // the scans kept for drawing and loop closure
 };
 
@@ -111,6 +113,17 @@ class GraphSlam {
   // empty when it drew nothing or was taken already.
   std::any TakeLandedDrawing() { return std::exchange(landed_drawing_, std::any()); }
   bool optimization_in_flight() const { return in_flight_ != nullptr; }
+  // The optimisations taken in at a scan since the last call, oldest first (Finish's is not:
+  // no scan lands it).
+  std::vector<OptimizationLanding> TakeLandings() { return std::exchange(landings_, {}); }
+  // Before the first scan: take each optimisation in where `plan` (a live run's TakeLandings(),
+  // in order) says, instead of as the options say — in place or on the background thread alike,
+  // waiting for it at its scan if need be. One started after the plan's last stays in flight
+  // until Finish(), as the live run's did when it ended. Once an optimisation starts at a scan
+  // the plan does not name (the input is not what was recorded), the plan is left and the
+  // options rule, counted in statistics().landing_plan_misses. Refuses a plan that could not
+  // have happened (naming the landing).
+  Status SetLandingPlan(std::vector<OptimizationLanding> plan);
   // Poses of the processed readings, corrected, by node index (a resumed map's first).
   std::vector<Rigid2> BestTrajectory() const;
   // The occupancy grid drawn from every reading at its corrected pose.
@@ -162,6 +175,9 @@ class GraphSlam {
     std::shared_ptr<const TrajectoryNode> newest_node;
     std::any drawing;
     double started_stamp_seconds = 0.0;
+    int started_at_scan = 0;
+    // From the landing plan: the scan to land at; 0 as the options say; -1 only by Finish().
+    int planned_landing_scan = 0;
     std::atomic<bool> done{false};
     void Run();
   };
@@ -170,6 +186,8 @@ class GraphSlam {
   // live map drawn again however little the readings moved.
   bool OptimizeGraph(bool final = false);
   void LandOptimization(double stamp_seconds);
+  // Where the plan lands the optimisation starting at `scan` (Optimization::planned_landing_scan).
+  int PlannedLanding(int scan);
   void ApplyOptimization(Optimization& optimized);
   std::shared_ptr<const TrajectoryNode> LiveNode(int node, std::shared_ptr<const TrajectoryNode> parent) const;
   void AppendLiveNode(int node);
@@ -188,6 +206,10 @@ class GraphSlam {
   std::vector<Rigid2> drawn_poses_;     // where live_grid_ and newest_node_ have each reading
   TrajectoryRedraw redraw_;
   std::any landed_drawing_;
+  std::vector<OptimizationLanding> landings_;  // since TakeLandings()
+  std::optional<std::vector<OptimizationLanding>> landing_plan_;
+  std::size_t landing_plan_next_ = 0;
+  bool landing_plan_left_ = false;
   ScanMatcher matcher_;
   CorrelativeMatcher motion_matcher_;
   CorrelativeMatcher loop_matcher_;

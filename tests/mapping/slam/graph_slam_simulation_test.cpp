@@ -331,3 +331,113 @@ TEST_CASE("Graph SLAM can take in optimisations at a point fixed by the stamps, 
 
 }  // namespace
 }  // namespace richmap
+
+namespace richmap {
+namespace {
+
+struct PlannedRun {
+  std::vector<Rigid2> trajectory;
+  OccupancyGrid grid{0.05};
+  GraphSlamStatistics statistics;
+  std::vector<OptimizationLanding> landings;
+};
+
+// The warehouse to 150 s (sim seed 5) mapped with the graph live, each optimisation taken in as
+// soon as it is done (the default): `before_scan` runs before each scan is fed.
+PlannedRun MapWithLandings(BackgroundRunner runner, const std::function<void()>& before_scan,
+                           std::optional<std::vector<OptimizationLanding>> plan) {
+  SlamOptions options;
+  REQUIRE(options.graph.optimization_lands_after_seconds == 0.0);
+  sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), testing::LaserAndOdometryOnly(), 5);
+  GraphSlam slam(options, SequentialFor, std::move(runner), /*keep_live_map=*/true);
+  if (plan) REQUIRE(slam.SetLandingPlan(*plan).ok());
+  PlannedRun run;
+  while (simulator.now_seconds() < 150.0) {
+    for (const auto& m : simulator.Step()) {
+      const auto* scan = std::get_if<LaserScan>(&m);
+      if (scan == nullptr) continue;
+      if (before_scan) before_scan();
+      REQUIRE(slam.AddScan(*scan, scan->odom_from_robot).ok());
+      for (const OptimizationLanding& l : slam.TakeLandings()) run.landings.push_back(l);
+    }
+  }
+  run.grid = slam.grid();  // before Finish(): the live map, every landing in it
+  slam.Finish();
+  run.trajectory = slam.BestTrajectory();
+  run.statistics = slam.statistics();
+  return run;
+}
+
+int DifferingPoses(const std::vector<Rigid2>& a, const std::vector<Rigid2>& b) {
+  if (a.size() != b.size()) return static_cast<int>(std::max(a.size(), b.size()));
+  int differing = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    differing += a[i].x_meters != b[i].x_meters || a[i].y_meters != b[i].y_meters || a[i].theta_radians != b[i].theta_radians;
+  }
+  return differing;
+}
+
+}  // namespace
+
+// A live optimisation lands at the first scan after its thread is done: where depends on the
+// machine. The landings the live run took in (TakeLandings), given to a replay
+// (SetLandingPlan), land it at the same scans, in place or on a thread: the replay is the live
+// map to the bit, with no landing delay fixed in advance. Two live runs whose threads are 20
+// and 40 scans late land differently, so each replay must follow its own.
+TEST_CASE("Graph SLAM replayed with a live run's landings takes each in at the same scan and is the live map",
+          "[mapping][slam][graph][integration]") {
+  testing::LateRunner quick(20), slow(40);
+  const PlannedRun live_quick = MapWithLandings(quick.runner(), [&] { quick.Scan(); }, std::nullopt);
+  const PlannedRun live_slow = MapWithLandings(slow.runner(), [&] { slow.Scan(); }, std::nullopt);
+  INFO(live_quick.landings.size() << " and " << live_slow.landings.size() << " landings live, "
+                                  << live_quick.statistics.loop_closures << " closures");
+  REQUIRE(live_quick.landings.size() >= 3);
+  REQUIRE(live_slow.landings.size() >= 2);
+  for (const OptimizationLanding& l : live_quick.landings) CHECK(l.landed_at_scan == l.started_at_scan + 20);
+  CHECK(DifferingPoses(live_quick.trajectory, live_slow.trajectory) > 0);
+  // Without the plan a replay takes each in at once: not the live map.
+  const PlannedRun unplanned = MapWithLandings({}, {}, std::nullopt);
+  CHECK(DifferingPoses(unplanned.trajectory, live_quick.trajectory) > 0);
+  CHECK(CompareGrids(unplanned.grid, live_slow.grid).differing_cells > 0);
+
+  for (const PlannedRun* live : {&live_quick, &live_slow}) {
+    testing::ThreadRunner immediate(0);
+    const PlannedRun in_place = MapWithLandings({}, {}, live->landings);
+    const PlannedRun threaded = MapWithLandings(immediate.runner(), [&] { immediate.Scan(); }, live->landings);
+    for (const PlannedRun* replay : {&in_place, &threaded}) {
+      CHECK(replay->landings == live->landings);
+      CHECK(replay->statistics.landing_plan_misses == 0);
+      CHECK(replay->statistics.optimizations == live->statistics.optimizations);
+      CHECK(DifferingPoses(replay->trajectory, live->trajectory) == 0);
+      const GridDifference difference = CompareGrids(live->grid, replay->grid);
+      CHECK(difference.known_cells > 10000);
+      CHECK(difference.differing_cells == 0);
+    }
+  }
+}
+
+TEST_CASE("A landing plan that could not have happened is refused naming the landing, and one for other input is left",
+          "[mapping][slam][graph]") {
+  SlamOptions options;
+  REQUIRE(options.Validate().ok());
+  {
+    GraphSlam slam(options);
+    const Status before_start = slam.SetLandingPlan({{10, 9}});
+    CHECK_THAT(before_start.message(), Catch::Contains("landing 1") && Catch::Contains("before it starts"));
+    const Status overlapping = slam.SetLandingPlan({{10, 20}, {15, 30}});
+    CHECK_THAT(overlapping.message(), Catch::Contains("landing 2") && Catch::Contains("before the one before it landed"));
+    CHECK_FALSE(slam.SetLandingPlan({{0, 3}}).ok());
+    CHECK(slam.SetLandingPlan({{10, 20}, {20, 20}}).ok());
+  }
+  // A plan whose first optimisation starts a scan later than this input's: the replay leaves it,
+  // says so, and lands as the options say.
+  const PlannedRun live = MapWithLandings({}, {}, std::nullopt);
+  REQUIRE(live.landings.size() >= 2);
+  std::vector<OptimizationLanding> shifted = live.landings;
+  for (OptimizationLanding& l : shifted) l = {l.started_at_scan + 1, l.landed_at_scan + 1};
+  const PlannedRun diverged = MapWithLandings({}, {}, shifted);
+  CHECK(diverged.statistics.landing_plan_misses == 1);
+  CHECK(DifferingPoses(diverged.trajectory, live.trajectory) == 0);  // options' landings: at once, as live
+}
+
+}  // namespace richmap
