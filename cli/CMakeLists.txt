@@ -4,7 +4,7 @@ target_link_libraries(richmap_cli_flags PUBLIC richmap_mapping nlohmann_json::nl
 
 add_executable(richmap main.cpp serve_command.cpp sim_command.cpp eval_command.cpp slam_command.cpp map_command.cpp fusion_flags.cpp live_mapper.cpp
   train_detector_command.cpp detect_command.cpp detection_data.cpp detection_worker.cpp fake_hokuyo_command.cpp map_output.cpp
-  calibrate_command.cpp calibrate_extrinsics_command.cpp plan_command.cpp image_files.cpp)
+  calibrate_command.cpp calibrate_extrinsics_command.cpp plan_command.cpp image_files.cpp recorded_landings.cpp)
 target_compile_definitions(richmap PRIVATE RICHMAP_WEBUI_DIR="${CMAKE_SOURCE_DIR}/webui"
                            RICHMAP_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 target_link_libraries(richmap PRIVATE richmap_cli_flags richmap_simulator richmap_replay richmap_hokuyo richmap_camera richmap_thermal richmap_server richmap_state richmap_export richmap_plan ${CMAKE_DL_LIBS})

@@ -77,6 +77,11 @@ void LiveMapper::Run() {
     if (record_) record_(*message);
     const bool scan = std::holds_alternative<LaserScan>(*message);
     StatusOr<int> processed = mapper_.Add(*message);  // bad input: counted in errors(), map untouched
+    if (scan) {
+      for (const OptimizationLanding& l : mapper_.TakeLandings()) {
+        if (record_landing_) record_landing_(l);
+      }
+    }
     const bool changed = mapper_.revision() != published_revision_;
     if (scan && keep_trajectory_ && processed.ok() && mapper_.latest_node_index() >= 0) {
       const double stamp = std::get<LaserScan>(*message).stamp_seconds;

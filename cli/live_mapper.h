@@ -31,6 +31,12 @@ class LiveMapper {
   // mapper's thread: what is recorded is exactly what was mapped, drops included. Set before
   // the first Push().
   void SetRecorder(std::function<void(const SensorMessage&)> record) { record_ = std::move(record); }
+  // With the graph back end: each optimisation's landing, on the mapper's thread, as it is
+  // taken in (for the recorder, so that a replay lands it at the same scan). Before the first Push().
+  void SetLandingRecorder(std::function<void(const OptimizationLanding&)> record) { record_landing_ = std::move(record); }
+  // Before the first Push(): land the graph's optimisations where a recorded session's did
+  // (RichMapper::SetLandingPlan).
+  Status SetLandingPlan(std::vector<OptimizationLanding> plan) { return mapper_.SetLandingPlan(std::move(plan)); }
 
   // Before the first Push(): continue from a saved map (crash recovery). Publishes it at once,
   // its version going on from the saved one.
@@ -82,6 +88,7 @@ class LiveMapper {
   };
   const bool keep_trajectory_;
   std::function<void(const SensorMessage&)> record_;
+  std::function<void(const OptimizationLanding&)> record_landing_;
   std::vector<ScanNode> scan_nodes_;  // mapper thread only, until Finish()
 };
 

@@ -18,6 +18,7 @@
 #include "cli/odometry_motion.h"
 #include "mapping/grid/hot_zones.h"
 #include "cli/peak_memory.h"
+#include "cli/recorded_landings.h"
 #include "cli/slam_config.h"
 #include "drivers/replay/carmen_reader.h"
 #include "mapping/fusion/rich_mapper.h"
@@ -118,6 +119,8 @@ int RunMap(const std::vector<std::string>& args) {
   RichMapper mapper(options, [&pool](int n, const std::function<void(int)>& body) { pool.For(n, body); },
                     fusion->detector);
   if (fusion->detector) std::cerr << "map: detecting objects with " << fusion->detector_description << "\n";
+  FollowRecordedLandings(log_path, options.backend, "map",
+                         [&mapper](std::vector<OptimizationLanding> plan) { return mapper.SetLandingPlan(std::move(plan)); });
   const bool progress = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   double first_stamp = -1, last_stamp = 0;
@@ -189,6 +192,10 @@ int RunMap(const std::vector<std::string>& args) {
     const GraphSlamStatistics& g = graph->statistics();
     std::fprintf(stderr, "map: the graph closed %d loops of %d searches; %d optimisations\n", g.loop_closures, g.loop_searches,
                  g.optimizations);
+    if (g.landing_plan_misses > 0) {
+      std::fprintf(stderr, "map: an optimisation started where the recorded session started none (other options or input?): "
+                           "from there on they landed as the options say, and the map may differ from the live one\n");
+    }
   }
   std::fprintf(stderr, "map: wrote %s.{pgm,yaml,png,temperature.png,temperature.pfm,objects.png,objects.pfm,object_class.png,instances.json,hot_zones.json}\n",
                prefix.c_str());

@@ -11,6 +11,7 @@
 
 #include "cli/commands.h"
 #include "cli/live_mapper.h"
+#include "cli/recorded_landings.h"
 #include "mapping/sensor/jpeg_codec.h"
 #include "server/video/video_frame.h"
 #include "cli/file_text.h"
@@ -441,6 +442,7 @@ int RunServe(const std::vector<std::string>& args) {
     carmen::RecorderOptions record;
     record.folder = flags.GetString("record");
     record.image_rate_hz = flags.GetDouble("record-image-rate");
+    record.record_landings = mapper_options.backend == SlamBackend::kGraph;
     StatusOr<std::unique_ptr<carmen::LogRecorder>> opened = carmen::LogRecorder::Open(record);
     if (!opened.ok()) {
       std::cerr << "serve: " << opened.status().message() << "\n";
@@ -457,6 +459,7 @@ int RunServe(const std::vector<std::string>& args) {
       }
     }
     mapper.SetRecorder([r = recorder.get()](const SensorMessage& m) { r->Record(m); });
+    mapper.SetLandingRecorder([r = recorder.get()](const OptimizationLanding& l) { r->RecordLanding(l); });
     std::cerr << "serve: recording into " << record.folder << "\n";
   }
   std::unique_ptr<DetectionWorker> detection_worker;
@@ -472,6 +475,7 @@ int RunServe(const std::vector<std::string>& args) {
   // Crash recovery: resume from the newest saved state that reads, then save as we go.
   std::unique_ptr<server::StateWriter> state_writer;
   nlohmann::json resumed_json;
+  bool resumed = false;
   if (!flags.GetString("state").empty()) {
     server::StateWriterOptions state_options;
     state_options.interval_seconds = flags.GetDouble("state-interval");
@@ -506,6 +510,7 @@ int RunServe(const std::vector<std::string>& args) {
         std::cerr << "serve: " << state.path << ": " << s.message() << "\n";
         return 1;
       }
+      resumed = true;
       if (replay_source != nullptr) {
         replay_source->SkipUntil(state.state.map.stamp_seconds);
         simulator_note = ", the log replayed from after t=" + std::to_string(state.state.map.stamp_seconds) + " s";
@@ -525,6 +530,13 @@ int RunServe(const std::vector<std::string>& args) {
     };
     state_writer = std::make_unique<server::StateWriter>(std::move(store).value(), [&mapper] { return mapper.Latest(); },
                                                          sources, state_options);
+  }
+
+  // A recorded session replayed once from its start lands the graph's optimisations where the
+  // live run did; from a saved state or over again, its scans are counted otherwise.
+  if (replay_source != nullptr && !resumed && !flags.GetBool("loop")) {
+    FollowRecordedLandings(flags.GetString("replay"), mapper_options.backend, "serve",
+                           [&mapper](std::vector<OptimizationLanding> plan) { return mapper.SetLandingPlan(std::move(plan)); });
   }
 
   server::LiveSources live;

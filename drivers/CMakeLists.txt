@@ -30,6 +30,7 @@ add_library(richmap_replay STATIC
   replay/carmen_reader.cpp
   replay/replay_source.cpp
   replay/log_recorder.cpp
+  replay/landing_file.cpp
 )
 target_link_libraries(richmap_replay PUBLIC richmap_mapping ZLIB::ZLIB Threads::Threads
   PRIVATE richmap_codec OpenSSL::Crypto)

@@ -64,6 +64,7 @@ richmap_test(drivers_tests
     drivers/replay/carmen_format_test.cpp
     drivers/replay/carmen_reader_test.cpp
     drivers/replay/camera_lines_test.cpp
+    drivers/replay/landing_file_test.cpp
     drivers/hokuyo/scip2_protocol_test.cpp
     drivers/hokuyo/scip2_device_test.cpp
     drivers/hokuyo/hokuyo_session_test.cpp

@@ -8,11 +8,13 @@
 #include <filesystem>
 
 #include "drivers/replay/carmen_format.h"
+#include "drivers/replay/landing_file.h"
 
 namespace richmap::carmen {
 namespace {
 
 constexpr const char* kHost = "richmap-serve";
+constexpr std::size_t kLandingQueueCapacity = 1024;
 
 }  // namespace
 
@@ -38,6 +40,13 @@ StatusOr<std::unique_ptr<LogRecorder>> LogRecorder::Open(const RecorderOptions& 
   std::strftime(stamp, sizeof(stamp), "%Y%m%d-%H%M%S", std::gmtime(&now));
   recorder->session_ = stamp;
   if (Status s = recorder->OpenNextFile(); !s.ok()) return s;
+  if (options.record_landings) {
+    const std::string path = LandingFilePath(options.folder, recorder->session_);
+    recorder->landing_file_ = std::fopen(path.c_str(), "w");
+    if (recorder->landing_file_ == nullptr) return Status::Error("record: cannot write " + path);
+    std::fputs("# richmap serve --record: the scans each of the graph's optimisations started and was taken in at\n",
+               recorder->landing_file_);
+  }
   recorder->thread_ = std::thread([r = recorder.get()] { r->Run(); });
   return recorder;
 }
@@ -53,6 +62,7 @@ LogRecorder::~LogRecorder() {
     (void)Sync();
     std::fclose(file_);
   }
+  if (landing_file_ != nullptr) std::fclose(landing_file_);
 }
 
 Status LogRecorder::OpenNextFile() {
@@ -77,7 +87,32 @@ Status LogRecorder::OpenNextFile() {
 
 Status LogRecorder::Sync() {
   if (std::fflush(file_) != 0 || fdatasync(fileno(file_)) != 0) return Status::Error("record: writing failed (disk full?)");
+  if (landing_file_ != nullptr && (std::fflush(landing_file_) != 0 || fdatasync(fileno(landing_file_)) != 0)) {
+    return Status::Error("record: writing the landings failed (disk full?)");
+  }
   return Status::Ok();
+}
+
+void LogRecorder::RecordLanding(const OptimizationLanding& landing) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (closing_ || landing_file_ == nullptr) return;
+  if (landings_.size() >= kLandingQueueCapacity) {
+    ++counters_.landings_dropped;
+    return;
+  }
+  landings_.push_back(landing);
+  ready_.notify_one();
+}
+
+void LogRecorder::WriteLandings(std::deque<OptimizationLanding> landings) {
+  bool ok = true;
+  for (const OptimizationLanding& l : landings) ok &= std::fprintf(landing_file_, "%s\n", FormatLandingLine(l).c_str()) > 0;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (ok) {
+    counters_.landings += landings.size();
+  } else {
+    counters_.last_error = "record: writing the landings failed (disk full?)";
+  }
 }
 
 void LogRecorder::Record(const SensorMessage& message) {
@@ -124,16 +159,22 @@ void LogRecorder::Run() {
   bool unsynced = false;
   for (;;) {
     std::optional<SensorMessage> message;
+    std::deque<OptimizationLanding> landings;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       ready_.wait_for(lock, std::chrono::duration<double>(options_.flush_interval_seconds),
-                      [&] { return closing_ || !queue_.empty(); });
+                      [&] { return closing_ || !queue_.empty() || !landings_.empty(); });
+      landings.swap(landings_);
       if (!queue_.empty()) {
         message = std::move(queue_.front());
         queue_.pop_front();
-      } else if (closing_) {
+      } else if (closing_ && landings.empty()) {
         return;
       }
+    }
+    if (!landings.empty()) {
+      WriteLandings(std::move(landings));
+      unsynced = true;
     }
     if (message) {
       std::string line;

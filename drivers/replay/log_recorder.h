@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "mapping/sensor/sensor_source.h"
+#include "mapping/slam/optimization_landing.h"
 
 namespace richmap::carmen {
 
@@ -28,11 +29,16 @@ struct RecorderOptions {
   std::uint64_t max_file_bytes = 256ull << 20;
   double flush_interval_seconds = 1.0;
   std::size_t queue_capacity = 2048;
+  // The graph's optimisation landings (RecordLanding) into session-STAMP.landings, so that a
+  // replay lands them at the same scans (drivers/replay/landing_file.h). The file is made even
+  // if none comes: a session without one lands them as the options say.
+  bool record_landings = false;
   Status Validate() const;
 };
 
 struct RecorderCounters {
   std::uint64_t written = 0, dropped = 0, images_skipped = 0, bytes = 0, files = 0;
+  std::uint64_t landings = 0, landings_dropped = 0;
   std::string current_file, last_error;
 };
 
@@ -42,6 +48,10 @@ class LogRecorder {
   ~LogRecorder();  // writes what is queued, syncs and closes
 
   void Record(const SensorMessage& message);
+  // Never blocks either: queued (one per optimisation, a few a minute, so the bound of 1024 is
+  // met only by a writer that is stuck; the newest are dropped then, counted) and written and
+  // synced with the messages.
+  void RecordLanding(const OptimizationLanding& landing);
   RecorderCounters counters() const;
 
  private:
@@ -49,16 +59,19 @@ class LogRecorder {
   void Run();
   Status OpenNextFile();
   Status Sync();
+  void WriteLandings(std::deque<OptimizationLanding> landings);
 
   RecorderOptions options_;
   std::thread thread_;
   mutable std::mutex mutex_;
   std::condition_variable ready_;
   std::deque<SensorMessage> queue_;
+  std::deque<OptimizationLanding> landings_;
   bool closing_ = false;
   std::map<std::string, double> last_image_stamp_;  // per camera, under mutex_
   RecorderCounters counters_;
   std::FILE* file_ = nullptr;  // writer thread only
+  std::FILE* landing_file_ = nullptr;  // writer thread only (made before it starts)
   std::uint64_t file_bytes_ = 0;
   int file_index_ = 0;
   std::string session_;  // the first file's time, shared by every file's name
