@@ -49,10 +49,10 @@ int RunMap(const std::vector<std::string>& args) {
   flags.Double("fov-degrees", 180.0, "field of view of FLASER/RLASER scans");
   flags.Bool("strict", "stop at the first malformed log line instead of skipping it");
   AddSlamConfigFlag(&flags);
-  // The filter, as serve: a session serve --record wrote replays here to the very map the
-  // live one was, which a live graph promises only with graph.optimization_lands_after_seconds,
-  // at a cost in accuracy (docs/slam-graph.md, "Which back end by default").
-  AddBackendFlag(&flags, "rbpf");
+  // The graph, as slam and serve: it closes loops the filter leaves to luck, and a session
+  // serve --record wrote lands its optimisations here where the live ones did, so the replay is
+  // the live map (docs/slam-graph.md, "Which back end by default").
+  AddBackendFlag(&flags, "graph");
   if (std::optional<int> exit_code = flags.ParseForCommand(args)) return *exit_code;
 
   RichMapperOptions options;

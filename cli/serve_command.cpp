@@ -174,9 +174,9 @@ int RunServe(const std::vector<std::string>& args) {
   flags.String("webui", RICHMAP_WEBUI_DIR, "folder of the console's static files");
   flags.Int("particles", 30, "the filter's particles (--backend rbpf)");
   AddSlamConfigFlag(&flags);
-  // The filter: a recorded session replays to the same map (docs/slam-graph.md, "Which back
-  // end by default").
-  AddBackendFlag(&flags, "rbpf");
+  // The graph: loops closed on its own thread, the mapper never waiting; a recorded session keeps
+  // where they landed and replays to the same map (docs/slam-graph.md, "Which back end by default").
+  AddBackendFlag(&flags, "graph");
   flags.Double("tile-rate", 5.0, "map tile updates per second to each viewer (coalesced)");
   flags.Double("thermal-min", 0.0, "thermal feed palette: C at the cold end");
   flags.Double("thermal-max", 150.0, "thermal feed palette: C at the hot end");

@@ -63,6 +63,15 @@ test('the page loads, connects, and map tiles appear', async () => {
   await page.screenshot({ path: `${artifacts}/01-loaded.png` });
 });
 
+test('the status panel says what the mapper is: the graph, with its loop closures', async () => {
+  await page.waitForFunction(() => [...document.querySelectorAll('#status-list dt')].some((dt) => dt.textContent === 'Mapper'));
+  const mapper = await page.evaluate(() => {
+    const dt = [...document.querySelectorAll('#status-list dt')].find((d) => d.textContent === 'Mapper');
+    return dt.nextElementSibling.textContent;
+  });
+  assert.match(mapper, /scans, graph: \d+ loop closures of \d+ searches, \d+ corrections, dropped/);
+});
+
 test('tiles update and the robot moves', async () => {
   const before = await page.evaluate(() => ({
     pose: window.richmap.state.pose,
