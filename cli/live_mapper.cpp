@@ -26,6 +26,7 @@ void LiveMapper::Finish() {
   if (thread_.joinable()) {
     thread_.join();
     mapper_.Flush();  // as `richmap map` ends: the last readings reach the layers
+    RecordLandings();  // the scans released last may have landed one
   }
 }
 
@@ -77,11 +78,7 @@ void LiveMapper::Run() {
     if (record_) record_(*message);
     const bool scan = std::holds_alternative<LaserScan>(*message);
     StatusOr<int> processed = mapper_.Add(*message);  // bad input: counted in errors(), map untouched
-    if (scan) {
-      for (const OptimizationLanding& l : mapper_.TakeLandings()) {
-        if (record_landing_) record_landing_(l);
-      }
-    }
+    RecordLandings();  // any message may release waiting scans, and so land one
     const bool changed = mapper_.revision() != published_revision_;
     if (scan && keep_trajectory_ && processed.ok() && mapper_.latest_node_index() >= 0) {
       const double stamp = std::get<LaserScan>(*message).stamp_seconds;
@@ -94,6 +91,12 @@ void LiveMapper::Run() {
     pose_ = mapper_.latest_pose();
     pose_stamp_ = mapper_.latest_stamp_seconds();
     errors_ = mapper_.errors();
+  }
+}
+
+void LiveMapper::RecordLandings() {
+  for (const OptimizationLanding& l : mapper_.TakeLandings()) {
+    if (record_landing_) record_landing_(l);
   }
 }
 

@@ -64,6 +64,7 @@ class LiveMapper {
  private:
   void Run();
   void Publish();
+  void RecordLandings();
 
   ThreadPool pool_;
   // The graph back end's optimisations, on a thread of their own so the mapper never waits for

@@ -87,6 +87,12 @@ class Cursor {
     *out = tokens_[next_++];
     return true;
   }
+  // A `-` standing for fields left out: taken if it is next.
+  bool Dash() {
+    if (!error_.ok() || next_ >= tokens_.size() || tokens_[next_] != "-") return false;
+    ++next_;
+    return true;
+  }
   void Fail(const std::string& message) {
     if (error_.ok()) error_ = Status::Error(std::string(type_) + ": " + message);
   }
@@ -227,6 +233,33 @@ bool SensorName(Cursor& c, std::string* name) {
   return true;
 }
 
+StatusOr<Record> ParseLaser(const Tokens& tokens, const ParseOptions& options) {
+  Cursor c(tokens, "RICHMAP_LASER");
+  LaserScan scan;
+  double no_return = 0.0;
+  int n = 0;
+  Mounting& m = scan.robot_from_laser;
+  if (!(SensorName(c, &scan.sensor_name) && c.Double("angle_min", &scan.angle_min_radians) &&
+        c.Double("angle_increment", &scan.angle_increment_radians) && c.Double("min_range", &scan.min_range_meters) &&
+        c.Double("max_range", &scan.max_range_meters) && c.Double("no_return", &no_return) && c.Double("mount_x", &m.x_meters) &&
+        c.Double("mount_y", &m.y_meters) && c.Double("mount_z", &m.z_meters) && c.Double("mount_roll", &m.roll_radians) &&
+        c.Double("mount_pitch", &m.pitch_radians) && c.Double("mount_yaw", &m.yaw_radians))) {
+    return c.error();
+  }
+  if (!c.Dash()) {
+    Rigid2 odom;
+    if (!(c.Double("odom_x", &odom.x_meters) && c.Double("odom_y", &odom.y_meters) && c.Double("odom_theta", &odom.theta_radians))) {
+      return c.error();
+    }
+    scan.odom_from_robot = odom;
+  }
+  if (!(c.Int("num_readings", 1, options.max_beams, &n) && ReadRanges(c, n, &scan.range_meters) && c.Stamp(&scan.stamp_seconds))) {
+    return c.error();
+  }
+  scan.no_return_meters = static_cast<float>(no_return);
+  return Record(std::move(scan));
+}
+
 StatusOr<Record> ParseThermal(const Tokens& tokens) {
   Cursor c(tokens, "RICHMAP_THERMAL");
   ThermalFrame f;
@@ -336,6 +369,7 @@ StatusOr<Record> ParseLine(std::string_view line, const ParseOptions& options) {
   if (type == "ODOM") return ParseOdom(tokens);
   if (type == "FLASER" || type == "RLASER") return ParseFlaser(tokens, type, options);
   if (type == "ROBOTLASER1") return ParseRobotLaser(tokens, options);
+  if (type == "RICHMAP_LASER") return ParseLaser(tokens, options);
   if (type == "RICHMAP_THERMAL" && options.decode_camera_lines) return ParseThermal(tokens);
   if (type == "RICHMAP_CAMERA" && options.decode_camera_lines) return ParseCamera(tokens);
   if (type == "PARAM") {
@@ -381,6 +415,27 @@ std::string FormatRobotLaser(const LaserScan& scan, const Rigid2& odom_from_robo
     AppendDouble(&out, v, 6, p);
   }
   out += " 0 0 0 0 0";
+  AppendStamp(&out, scan.stamp_seconds, host, p);
+  return out;
+}
+
+std::string FormatLaser(const LaserScan& scan, const std::string& host, Precision p) {
+  std::string out = "RICHMAP_LASER " + scan.sensor_name;
+  const Mounting& m = scan.robot_from_laser;
+  for (double v : {scan.angle_min_radians, scan.angle_increment_radians, scan.min_range_meters, scan.max_range_meters,
+                   static_cast<double>(scan.no_return_meters), m.x_meters, m.y_meters, m.z_meters, m.roll_radians,
+                   m.pitch_radians, m.yaw_radians}) {
+    AppendDouble(&out, v, 9, p);
+  }
+  if (scan.odom_from_robot) {
+    for (double v : {scan.odom_from_robot->x_meters, scan.odom_from_robot->y_meters, scan.odom_from_robot->theta_radians}) {
+      AppendDouble(&out, v, 6, p);
+    }
+  } else {
+    out += " -";
+  }
+  out += " " + std::to_string(scan.beam_count());
+  for (float r : scan.range_meters) AppendFloat(&out, r, 3, p);
   AppendStamp(&out, scan.stamp_seconds, host, p);
   return out;
 }

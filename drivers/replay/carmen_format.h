@@ -53,6 +53,15 @@ std::string FormatOdometry(const Odometry& odometry, const std::string& host, Pr
 std::string FormatRobotLaser(const LaserScan& scan, const Rigid2& odom_from_robot, const std::string& host,
                              Precision precision = Precision::kLog);
 
+// Our own line for a scan as the mapper took it (the session recorder's): ROBOTLASER1 keeps
+// the laser's mounting only as the gap between two poses, which loses its height and
+// tilt, and rounds its offset against poses hundreds of metres out. Nor does it keep the
+// minimum range or the no-return code. Every field of the scan reads back the same:
+//   RICHMAP_LASER name angle_min angle_increment min_range max_range no_return
+//     mount_x mount_y mount_z mount_roll mount_pitch mount_yaw (- | odom_x odom_y odom_theta)
+//     num_readings range* ipc_timestamp host logger_timestamp
+std::string FormatLaser(const LaserScan& scan, const std::string& host, Precision precision = Precision::kLog);
+
 // Our own lines for the cameras (docs/log-format.md), which CARMEN tools skip as unknown:
 //   RICHMAP_THERMAL name width height kelvin_per_count kelvin_offset png_base64 ipc_timestamp host logger_timestamp
 //   RICHMAP_CAMERA name width height (- | n {class score x y w h}*n) (jpeg_base64 | -) ipc_timestamp host logger_timestamp

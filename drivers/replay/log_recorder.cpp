@@ -179,7 +179,7 @@ void LogRecorder::Run() {
     if (message) {
       std::string line;
       if (const auto* scan = std::get_if<LaserScan>(&*message)) {
-        line = FormatRobotLaser(*scan, scan->odom_from_robot.value_or(Rigid2{}), kHost, Precision::kExact);
+        line = FormatLaser(*scan, kHost, Precision::kExact);
       } else if (const auto* odom = std::get_if<Odometry>(&*message)) {
         line = FormatOdometry(*odom, kHost, Precision::kExact);
       } else if (const auto* thermal = std::get_if<ThermalFrame>(&*message)) {

@@ -81,6 +81,61 @@ TEST_CASE("ROBOTLASER1 written by FormatRobotLaser parses back to the same scan"
   CHECK(std::get<Odometry>(*ro).odom_from_robot.theta_radians == Approx(3.0));
 }
 
+// The session recorder's line: a replay must map exactly what the live mapper took. ROBOTLASER1
+// rounds the mounting against poses 576 m out (CSAIL: 1e-14 m, enough to move a cell on the
+// graph's map), drops its height and tilt, the minimum range, the no-return code, and turns a
+// scan without odometry into one at the origin.
+TEST_CASE("RICHMAP_LASER written exactly reads back to the very same scan, with or without odometry",
+          "[drivers][replay]") {
+  LaserScan scan;
+  scan.sensor_name = "front_laser";
+  scan.stamp_seconds = 1134864642.914187;
+  scan.angle_min_radians = -2.356194490192345;
+  scan.angle_increment_radians = 0.004363323129985824;
+  scan.min_range_meters = 0.1;
+  scan.max_range_meters = 30.0;
+  scan.no_return_meters = 0.0f;
+  scan.robot_from_laser = {0.2, -0.05, 0.31, 0.01, -0.02, 0.1};
+  scan.range_meters.resize(1081);
+  for (int i = 0; i < 1081; ++i) scan.range_meters[i] = i % 17 == 0 ? 0.0f : 1.0f + 0.0013f * static_cast<float>(i) / 3.0f;
+  scan.odom_from_robot = Rigid2{576.48068000000001, -12.345678901234567, -1.487635};
+  for (const bool with_odometry : {true, false}) {
+    LaserScan written = scan;
+    if (!with_odometry) written.odom_from_robot.reset();
+    StatusOr<Record> r = ParseLine(FormatLaser(written, "richmap-serve", Precision::kExact), {});
+    REQUIRE(r.ok());
+    const auto& back = std::get<LaserScan>(*r);
+    CHECK(back.sensor_name == written.sensor_name);
+    CHECK(back.stamp_seconds == written.stamp_seconds);
+    CHECK(back.angle_min_radians == written.angle_min_radians);
+    CHECK(back.angle_increment_radians == written.angle_increment_radians);
+    CHECK(back.min_range_meters == written.min_range_meters);
+    CHECK(back.max_range_meters == written.max_range_meters);
+    CHECK(back.no_return_meters == written.no_return_meters);
+    CHECK(back.robot_from_laser.x_meters == written.robot_from_laser.x_meters);
+    CHECK(back.robot_from_laser.y_meters == written.robot_from_laser.y_meters);
+    CHECK(back.robot_from_laser.z_meters == written.robot_from_laser.z_meters);
+    CHECK(back.robot_from_laser.roll_radians == written.robot_from_laser.roll_radians);
+    CHECK(back.robot_from_laser.pitch_radians == written.robot_from_laser.pitch_radians);
+    CHECK(back.robot_from_laser.yaw_radians == written.robot_from_laser.yaw_radians);
+    CHECK(back.range_meters == written.range_meters);
+    REQUIRE(back.odom_from_robot.has_value() == with_odometry);
+    if (with_odometry) {
+      CHECK(back.odom_from_robot->x_meters == written.odom_from_robot->x_meters);
+      CHECK(back.odom_from_robot->y_meters == written.odom_from_robot->y_meters);
+      CHECK(back.odom_from_robot->theta_radians == written.odom_from_robot->theta_radians);
+    }
+  }
+  // Cut short or padded, it is refused naming the field.
+  const std::string line = FormatLaser(scan, "h", Precision::kExact);
+  CHECK_THAT(ParseLine(line.substr(0, line.find(" 576.")), {}).status().message(),
+             Catch::Contains("RICHMAP_LASER") && Catch::Contains("odom_x"));
+  CHECK_THAT(ParseLine("RICHMAP_LASER l 0 0.1 0 30 0 0 0 0 0 0 0 - 1 1.0 5.0 h 5.0 9.0", {}).status().message(),
+             Catch::Contains("unexpected fields"));
+  CHECK_THAT(ParseLine("RICHMAP_LASER l 0 0.1 0 30 0 0 0 0 0 0 zero - 1 1.0 5.0 h 5.0", {}).status().message(),
+             Catch::Contains("mount_yaw"));
+}
+
 TEST_CASE("ParseLine treats comments, blank lines, PARAM and unknown types as non-messages", "[drivers][replay]") {
   CHECK(std::holds_alternative<std::monostate>(*ParseLine("# a comment", {})));
   CHECK(std::holds_alternative<std::monostate>(*ParseLine("   ", {})));
