@@ -564,7 +564,8 @@ int RunServe(const std::vector<std::string>& args) {
       if (snap->graph) {
         j["mapper"]["graph"] = {{"loop_searches", snap->graph->loop_searches}, {"loop_closures", snap->graph->loop_closures},
                                 {"optimizations", snap->graph->optimizations},
-                                {"optimization_waits", snap->graph->optimization_waits}};
+                                {"optimization_waits", snap->graph->optimization_waits},
+                                {"landing_plan_misses", snap->graph->landing_plan_misses}};
       }
       if (detection_worker) {
         const DetectionWorkerCounters d = detection_worker->counters();
