@@ -48,4 +48,9 @@ assert "land at the scans the recorded session's did" in err, "map did not follo
 assert "may differ from the live one" not in err, "the replay left the recorded landings"
 PY
 cmp graph_live.pgm graph_replay.pgm || { echo "FAIL: with the graph, the replayed occupancy differs from the live one"; exit 1; }
+# Served again live, the folder's landings are followed too (the map is not compared: replayed
+# live, the mapper may drop scans the recording holds).
+"$richmap" serve --replay graph_rec --speed 0 --port 0 --out-map graph_served --exit-when-done 2>serve_replay.err ||
+  { cat serve_replay.err; exit 1; }
+grep -q "land at the scans the recorded session's did" serve_replay.err || { cat serve_replay.err; echo "FAIL: serve --replay DIR did not follow the landings"; exit 1; }
 echo "record/replay: the same map"
