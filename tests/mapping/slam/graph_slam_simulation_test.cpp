@@ -50,6 +50,16 @@ struct GraphRun {
   GraphSlamStatistics statistics;
 };
 
+// Every laser scan of the warehouse (sim seed 5, laser and odometry only) to `seconds`, in order.
+void ForEachWarehouseScan(double seconds, const std::function<void(const LaserScan&)>& feed) {
+  sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), testing::LaserAndOdometryOnly(), 5);
+  while (simulator.now_seconds() < seconds) {
+    for (const auto& m : simulator.Step()) {
+      if (const auto* scan = std::get_if<LaserScan>(&m)) feed(*scan);
+    }
+  }
+}
+
 GraphRun MapWorld(const sim::World& world, bool with_odometry, double seconds, SlamOptions options) {
   sim::SimulatorOptions sim_options = testing::LaserAndOdometryOnly();
   sim_options.odometry.enabled = with_odometry;
@@ -269,20 +279,15 @@ TEST_CASE("Graph SLAM can take in optimisations at a point fixed by the stamps, 
     GridDifference final_grid_against_map;
   };
   const auto map = [&](BackgroundRunner runner, const std::function<void()>& before_scan) {
-    sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), testing::LaserAndOdometryOnly(), 5);
     GraphSlam slam(options, SequentialFor, std::move(runner), /*keep_live_map=*/true);
     Run run;
     int optimizations_before = 0;
-    while (simulator.now_seconds() < 150.0) {
-      for (const auto& m : simulator.Step()) {
-        const auto* scan = std::get_if<LaserScan>(&m);
-        if (scan == nullptr) continue;
-        if (before_scan) before_scan();
-        REQUIRE(slam.AddScan(*scan, scan->odom_from_robot).ok());
-        run.landed_while_mapping += slam.statistics().optimizations > optimizations_before;
-        optimizations_before = slam.statistics().optimizations;
-      }
-    }
+    ForEachWarehouseScan(150.0, [&](const LaserScan& scan) {
+      if (before_scan) before_scan();
+      REQUIRE(slam.AddScan(scan, scan.odom_from_robot).ok());
+      run.landed_while_mapping += slam.statistics().optimizations > optimizations_before;
+      optimizations_before = slam.statistics().optimizations;
+    });
     // The live grid before Finish(): what the console shows, every landing in it.
     run.grid = slam.grid();
     slam.Finish();
@@ -348,19 +353,14 @@ PlannedRun MapWithLandings(BackgroundRunner runner, const std::function<void()>&
                            std::optional<std::vector<OptimizationLanding>> plan) {
   SlamOptions options;
   REQUIRE(options.graph.optimization_lands_after_seconds == 0.0);
-  sim::Simulator simulator(*sim::LoadBuiltinWorld("warehouse"), testing::LaserAndOdometryOnly(), 5);
   GraphSlam slam(options, SequentialFor, std::move(runner), /*keep_live_map=*/true);
   if (plan) REQUIRE(slam.SetLandingPlan(*plan).ok());
   PlannedRun run;
-  while (simulator.now_seconds() < 150.0) {
-    for (const auto& m : simulator.Step()) {
-      const auto* scan = std::get_if<LaserScan>(&m);
-      if (scan == nullptr) continue;
-      if (before_scan) before_scan();
-      REQUIRE(slam.AddScan(*scan, scan->odom_from_robot).ok());
-      for (const OptimizationLanding& l : slam.TakeLandings()) run.landings.push_back(l);
-    }
-  }
+  ForEachWarehouseScan(150.0, [&](const LaserScan& scan) {
+    if (before_scan) before_scan();
+    REQUIRE(slam.AddScan(scan, scan.odom_from_robot).ok());
+    for (const OptimizationLanding& l : slam.TakeLandings()) run.landings.push_back(l);
+  });
   run.grid = slam.grid();  // before Finish(): the live map, every landing in it
   slam.Finish();
   run.trajectory = slam.BestTrajectory();
