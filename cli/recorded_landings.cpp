@@ -15,6 +15,10 @@ void FollowRecordedLandings(const std::string& log_path, SlamBackend backend, co
     return;
   }
   if (!recorded->note.empty()) std::cerr << command << ": " << recorded->note << "\n";
+  if (recorded->session_without_landings && backend == SlamBackend::kGraph) {
+    std::cerr << command << ": " << log_path << " keeps no landings (the filter mapped it live, or it was recorded before "
+              << "they were kept): --backend rbpf, with the live options, rebuilds the live map\n";
+  }
   if (!recorded->plan) return;
   if (backend != SlamBackend::kGraph) return;  // the filter has no optimisations to land
   const std::size_t count = recorded->plan->size();

@@ -69,7 +69,10 @@ StatusOr<RecordedLandings> ReadRecordedLandings(const std::string& log_path) {
     return recorded;
   }
   const std::string path = LandingFilePath(log_path, *sessions.begin());
-  if (!std::filesystem::is_regular_file(path, error)) return recorded;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    recorded.session_without_landings = true;
+    return recorded;
+  }
   std::ifstream in(path);
   if (!in) return Status::Error(path + ": cannot open");
   std::vector<OptimizationLanding> plan;

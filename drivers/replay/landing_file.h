@@ -29,6 +29,9 @@ struct RecordedLandings {
   std::optional<std::vector<OptimizationLanding>> plan;
   // Why a recorded session's landings cannot be used (more than one session in the folder).
   std::string note;
+  // One session's folder with no landings file: recorded by the filter (or before landings
+  // were kept), so a graph replaying it is not the live map.
+  bool session_without_landings = false;
 };
 // Errors name the file and line of a malformed landing.
 StatusOr<RecordedLandings> ReadRecordedLandings(const std::string& log_path);

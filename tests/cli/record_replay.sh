@@ -14,6 +14,10 @@ ls rec
 [ -f rec/calibration.yaml ] || { echo "FAIL: the session holds no calibration"; exit 1; }
 "$richmap" map --log rec --detections ground-truth --backend rbpf --particles 10 --out-map replay
 cmp live.pgm replay.pgm || { echo "FAIL: the replayed occupancy differs from the live one"; exit 1; }
+# Mapped with the graph (map's default), the filter's session says how to get the live map back.
+"$richmap" map --log rec --detections ground-truth --out-map replay_graph 2>map_graph_of_rbpf.err
+grep -q "keeps no landings.*--backend rbpf" map_graph_of_rbpf.err ||
+  { cat map_graph_of_rbpf.err; echo "FAIL: map did not say the filter's session keeps no landings"; exit 1; }
 python3 - <<'PY'
 import json
 live, replay = json.load(open("live.instances.json")), json.load(open("replay.instances.json"))

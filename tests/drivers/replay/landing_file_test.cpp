@@ -56,6 +56,9 @@ TEST_CASE("A recorded session's landings read back in order, beside its logs", "
   StatusOr<RecordedLandings> none = ReadRecordedLandings(filter.folder);
   REQUIRE(none.ok());
   CHECK_FALSE(none->plan.has_value());
+  CHECK(none->session_without_landings);
+  CHECK_FALSE(plain->session_without_landings);
+  CHECK_FALSE(read->session_without_landings);
 }
 
 TEST_CASE("Recorded landings: a corrupt line is refused with file and line, a cut last line left out, two sessions said",
