@@ -10,20 +10,25 @@
 #include "drivers/replay/frame_codec.h"
 
 namespace richmap::carmen {
+
+std::vector<std::string_view> SplitFields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    if (i > start) fields.push_back(line.substr(start, i - start));
+  }
+  return fields;
+}
+
 namespace {
 
-// Splits on spaces and tabs without allocating a string per token.
+// A line's fields, as SplitFields gives them.
 class Tokens {
  public:
-  explicit Tokens(std::string_view line) {
-    std::size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-      const std::size_t start = i;
-      while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
-      if (i > start) tokens_.push_back(line.substr(start, i - start));
-    }
-  }
+  explicit Tokens(std::string_view line) : tokens_(SplitFields(line)) {}
   std::size_t size() const { return tokens_.size(); }
   std::string_view operator[](std::size_t i) const { return tokens_[i]; }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "mapping/common/status.h"
 #include "mapping/sensor/camera_frame.h"
@@ -43,6 +44,8 @@ struct Unknown {
 using Record = std::variant<std::monostate, Param, Odometry, LaserScan, ThermalFrame, CameraFrame, Unknown>;
 
 StatusOr<Record> ParseLine(std::string_view line, const ParseOptions& options);
+// A line's fields, split on spaces, tabs and carriage returns, without a string per field.
+std::vector<std::string_view> SplitFields(std::string_view line);
 
 // Writers used by `richmap sim --out-log` (kLog: CARMEN's fixed decimals) and by the session
 // recorder (kExact: every double and float reads back the same, so the map does too).

@@ -1,5 +1,7 @@
 #include "drivers/replay/landing_file.h"
 
+#include "drivers/replay/carmen_format.h"
+
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -27,13 +29,7 @@ std::string FormatLandingLine(const OptimizationLanding& landing) {
 }
 
 StatusOr<std::optional<OptimizationLanding>> ParseLandingLine(std::string_view line) {
-  std::vector<std::string_view> tokens;
-  for (std::size_t i = 0; i < line.size();) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
-    const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
-    if (i > start) tokens.push_back(line.substr(start, i - start));
-  }
+  const std::vector<std::string_view> tokens = SplitFields(line);
   if (tokens.empty() || tokens.front().front() == '#') return std::optional<OptimizationLanding>();
   if (tokens.front() != "LANDING") return Status::Error("not a LANDING line: '" + std::string(tokens.front()) + "'");
   if (tokens.size() != 3) return Status::Error("LANDING needs 2 scan numbers (started, landed), not " + std::to_string(tokens.size() - 1));
